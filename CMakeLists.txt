@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(thermodem VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TDEM_NATIVE "Tune for the build machine (-march=native)" OFF)
+option(TDEM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(TDEM_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(TDEM_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(fmt CONFIG REQUIRED)
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(Eigen3 CONFIG REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_library(tdem_options INTERFACE)
+target_compile_options(tdem_options INTERFACE -Wall -Wextra -Wpedantic -fno-math-errno)
+if(TDEM_NATIVE)
+  target_compile_options(tdem_options INTERFACE -march=native)
+endif()
+if(TDEM_SANITIZE)
+  target_compile_options(tdem_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(tdem_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+file(GLOB_RECURSE TDEM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tdem/*.cpp)
+add_library(tdem_lib STATIC ${TDEM_SOURCES})
+add_library(tdem::lib ALIAS tdem_lib)
+target_include_directories(tdem_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tdem_lib
+  PUBLIC tdem_options fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen OpenMP::OpenMP_CXX
+  PRIVATE tomlplusplus::tomlplusplus)
+target_compile_definitions(tdem_lib PUBLIC TDEM_VERSION="${PROJECT_VERSION}")
+
+file(GLOB TDEM_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/tdem/*.cpp)
+add_executable(tdem ${TDEM_APP_SOURCES})
+target_link_libraries(tdem PRIVATE tdem_lib CLI11::CLI11)
+set_target_properties(tdem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(TDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TDEM_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,34 @@
+# thermodem: the two commands of the README, plus helpers.
+#   make run    install deps, configure, build (Release), run the main job
+#   make test   the same bootstrap, then the whole test suite
+#   make build  bootstrap and build only
+BUILD_DIR ?= build/release
+JOBS ?= $(shell nproc)
+
+.PHONY: deps configure build run test clean format test-asan
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake --preset release >/dev/null
+
+build: configure
+	@cmake --build --preset release -j $(JOBS)
+
+run: build
+	$(BUILD_DIR)/tdem run --out runs/default --force
+
+test: build
+	@ctest --preset release -j $(JOBS)
+
+test-asan: deps
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset asan -j $(JOBS)
+	@ctest --preset asan -j $(JOBS)
+
+format:
+	@find src apps tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format -i
+
+clean:
+	rm -rf build

@@ -1,0 +1,55 @@
+#pragma once
+// Cell grid + CSR Verlet half list with a skin. Each pair (i, j), i < j, whose surfaces are
+// closer than the skin is listed once in row i. Per-pair contact history lives beside the
+// list and is carried to the new list at every rebuild by partner index.
+#include <cstdint>
+#include <vector>
+
+#include "tdem/core/vec.hpp"
+
+namespace tdem {
+
+template <int D>
+class NeighborList {
+ public:
+  /// skin [m]: extra gap kept in the list; the list stays valid while no particle has moved
+  /// (plus grown) by more than skin / 2 since the last build.
+  explicit NeighborList(double skin = 0.0) : m_skin(skin) {}
+
+  void set_skin(double skin) { m_skin = skin; }
+  double skin() const { return m_skin; }
+
+  /// Rebuilds the list from positions x [m] and radii r [m], carrying history over.
+  void build(const std::vector<Vec<D>>& x, const std::vector<double>& r);
+
+  /// True when the list may have missed a contact (displacement + growth > skin/2).
+  bool needs_rebuild(const std::vector<Vec<D>>& x, const std::vector<double>& r) const;
+
+  std::size_t rows() const { return m_offsets.empty() ? 0 : m_offsets.size() - 1; }
+  std::size_t pairs() const { return m_partners.size(); }
+  const std::vector<std::uint32_t>& offsets() const { return m_offsets; }
+  const std::vector<std::uint32_t>& partners() const { return m_partners; }
+  long builds() const { return m_builds; }
+
+  /// Tangential spring per listed pair [m]; zero for pairs not in contact.
+  std::vector<Vec<D>>& history() { return m_history; }
+  const std::vector<Vec<D>>& history() const { return m_history; }
+  /// Conductance per listed pair from the last force evaluation [W/K]; 0 when apart.
+  std::vector<double>& conductance() { return m_conductance; }
+  const std::vector<double>& conductance() const { return m_conductance; }
+
+ private:
+  double m_skin;
+  long m_builds = 0;
+  std::vector<std::uint32_t> m_offsets;   // CSR row starts, size N + 1
+  std::vector<std::uint32_t> m_partners;  // partner index j > i
+  std::vector<Vec<D>> m_history;
+  std::vector<double> m_conductance;
+  std::vector<Vec<D>> m_x_build;          // positions at the last build
+  std::vector<double> m_r_build;          // radii at the last build
+  // scratch reused between builds (no allocation in steady state)
+  std::vector<std::uint32_t> m_cell_start, m_cell_items, m_new_offsets, m_new_partners;
+  std::vector<Vec<D>> m_new_history;
+};
+
+}  // namespace tdem

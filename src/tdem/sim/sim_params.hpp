@@ -1,0 +1,34 @@
+#pragma once
+// Run-wide switches and constants of a simulation.
+#include "tdem/contact/hertz_mindlin.hpp"
+#include "tdem/core/vec.hpp"
+
+namespace tdem {
+
+/// Mass model of 2D disks (MODEL.md §2).
+enum class MassModel2D {
+  sphere,   ///< a monolayer of spheres: m = 4/3 pi R^3 rho, I = 2/5 m R^2
+  cylinder  ///< disks of thickness t: m = pi R^2 t rho, I = m R^2 / 2
+};
+
+template <int D>
+struct SimParams {
+  double dt = 1e-7;          ///< mechanical time step [s]
+  Vec<D> gravity{};          ///< [m/s^2]
+  double skin = 0.0;         ///< neighbour skin [m]; 0 = automatic (0.25 R_mean)
+  MassModel2D mass_model = MassModel2D::sphere;
+  double thickness = 0.0;    ///< disk thickness for MassModel2D::cylinder [m]
+  ContactOptions contact;
+  bool frictional_heat = true;  ///< slip (and rolling) dissipation becomes heat
+  bool damping_heat = false;    ///< viscous damping dissipation becomes heat
+  bool thermal = true;          ///< integrate temperatures
+  bool thermal_expansion = false;
+  double reference_temperature = 300.0;  ///< T_ref of the reference radii [K]
+  int thermal_interval = 1;     ///< temperatures are updated every N mechanical steps
+  /// when the thermal step exceeds the explicit limit, split it into stable sub-steps on
+  /// the current contact network (otherwise the update is refused: NumericalError)
+  bool thermal_substep = false;
+  double thermal_safety = 0.9;  ///< sub-steps are at most this fraction of the limit [-]
+};
+
+}  // namespace tdem

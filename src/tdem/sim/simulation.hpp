@@ -1,0 +1,93 @@
+#pragma once
+// Simulation<D>: particles, materials, walls, the neighbour list and the per-step path of a
+// coupled thermo-mechanical stage (velocity Verlet, MODEL.md §3–4).
+#include <vector>
+
+#include "tdem/neighbor/neighbor_list.hpp"
+#include "tdem/sim/energy_ledger.hpp"
+#include "tdem/sim/sim_params.hpp"
+#include "tdem/state/material.hpp"
+#include "tdem/state/particle_store.hpp"
+#include "tdem/wall/wall.hpp"
+
+namespace tdem {
+
+/// Counts from the last force evaluation.
+struct ContactStats {
+  long particle_contacts = 0;  ///< touching particle pairs
+  long wall_contacts = 0;      ///< touching particle-wall pairs
+  double max_overlap_ratio = 0.0;  ///< max delta / R_min of the pair [-]
+};
+
+template <int D>
+class Simulation {
+ public:
+  ParticleStore<D> particles;
+  MaterialTable materials;
+  std::vector<Wall<D>> walls;
+  SimParams<D> params;
+
+  /// Derives masses, inertia and heat capacities, builds the neighbour list and evaluates
+  /// the initial forces. Call once after particles, materials, walls and params are set
+  /// (materials must be finalized).
+  void setup();
+
+  /// One velocity-Verlet step of the coupled stage.
+  void step();
+
+  /// Runs n steps.
+  void run(long n) {
+    for (long k = 0; k < n; ++k) step();
+  }
+
+  double time() const { return m_time; }        ///< simulated time [s]
+  long step_count() const { return m_steps; }
+  /// Thermal sub-steps taken so far because a thermal step exceeded the stable limit.
+  long thermal_substeps() const { return m_thermal_substeps; }
+  const ContactStats& stats() const { return m_stats; }
+  const NeighborList<D>& neighbor_list() const { return m_list; }
+
+  /// The ledger now (state accounts computed from the current state).
+  EnergyLedger ledger() const;
+  /// The ledger total at setup [J].
+  double initial_energy() const { return m_initial_energy; }
+  /// ledger().total() - initial_energy() [J].
+  double closure_error() const { return ledger().total() - m_initial_energy; }
+
+  /// Explicit thermal stability limit min_i m_i c_i / sum_j H_ij from the last force
+  /// evaluation [s]; +inf when nothing conducts.
+  double thermal_step_limit() const;
+
+  /// Resets the tangential history of particle i with every wall (used by tests and
+  /// generators that place particles by hand).
+  void clear_wall_history();
+
+ private:
+  void compute_forces(double dt_history);
+  void pair_kernel(double dt_history);
+  void wall_kernel(double dt_history);
+  void update_temperatures(double dt_thermal);
+  void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
+  void apply_thermal_expansion();
+
+  NeighborList<D> m_list;
+  std::vector<std::vector<Vec<D>>> m_wall_history;  // per wall, per particle [m]
+  std::vector<std::vector<double>> m_wall_conductance;  // per wall, per particle [W/K]
+  std::vector<std::vector<double>> m_wall_flux;         // per wall, per particle inflow [W]
+  std::vector<Vec<D>> m_wall_force_old;             // wall forces of the previous step [N]
+  std::vector<double> m_conductance_sum;            // sum_j H_ij per particle [W/K]
+  std::vector<double> m_t0;                         // initial temperatures [K]
+  Vec<D> m_datum{};                                 // gravitational datum [m]
+  double m_time = 0.0;
+  long m_steps = 0;
+  long m_thermal_substeps = 0;
+  double m_initial_energy = 0.0;
+  double m_dissipated = 0.0;
+  double m_friction_heat = 0.0;
+  double m_damping_heat = 0.0;
+  double m_heat_thermostats = 0.0;
+  double m_elastic = 0.0;  // stored contact energy at the last force evaluation [J]
+  ContactStats m_stats;
+};
+
+}  // namespace tdem

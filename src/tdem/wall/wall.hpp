@@ -1,0 +1,65 @@
+#pragma once
+// Walls: planes (lines in 2D) and, in 3D, a cylindrical die. A wall is rigid, has a
+// material, may move with a prescribed velocity or as a free rigid body of mass M along
+// its normal (the hammer), and has a thermal condition (MODEL.md §3–4).
+#include <cmath>
+#include <string>
+
+#include "tdem/core/vec.hpp"
+
+namespace tdem {
+
+enum class WallKind { plane, cylinder };
+enum class WallThermal { adiabatic, fixed_temperature, heat_flux };
+
+template <int D>
+struct Wall {
+  std::string name;
+  WallKind kind = WallKind::plane;
+  Vec<D> point{};      ///< a point on the plane, or on the cylinder axis [m]
+  Vec<D> normal{};     ///< plane: unit normal pointing to the particles' side; cylinder: unit axis
+  double radius = 0.0; ///< cylinder radius [m] (particles inside)
+  int material = 0;
+  Vec<D> velocity{};   ///< translation velocity [m/s]
+  double mass = 0.0;   ///< > 0: a free rigid body moving along its normal (a hammer) [kg]
+  WallThermal thermal = WallThermal::adiabatic;
+  double temperature = 300.0;  ///< for fixed_temperature [K]
+  double heat_flux = 0.0;      ///< for heat_flux: into the particles, per contact area [W/m^2]
+
+  // accumulated during the run
+  double heat = 0.0;       ///< heat taken up by the wall (friction share + conduction) [J]
+  double work = 0.0;       ///< work done by the wall on the particles [J]
+  Vec<D> force{};          ///< force the particles exert on the wall in the last step [N]
+  int contacts = 0;        ///< particles touching in the last step
+
+  /// Overlap [m] of a sphere (centre c, radius r) with the wall and the unit normal from the
+  /// particle towards the wall. Returns false when they do not touch.
+  bool touch(const Vec<D>& c, double r, double& delta, Vec<D>& n) const {
+    if (kind == WallKind::plane) {
+      const double s = dot(c - point, normal);
+      delta = r - s;
+      n = -normal;
+      return delta > 0.0;
+    }
+    if constexpr (D == 3) {
+      Vec<D> rel = c - point;
+      rel -= dot(rel, normal) * normal;
+      const double rho = norm(rel);
+      delta = r - (radius - rho);
+      if (delta <= 0.0 || rho <= 0.0) return false;
+      n = rel / rho;
+      return true;
+    }
+    return false;
+  }
+
+  /// Signed distance of a point from the wall surface, positive on the particles' side [m].
+  double clearance(const Vec<D>& c) const {
+    if (kind == WallKind::plane) return dot(c - point, normal);
+    Vec<D> rel = c - point;
+    rel -= dot(rel, normal) * normal;
+    return radius - norm(rel);
+  }
+};
+
+}  // namespace tdem

@@ -1,0 +1,10 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE TDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(tdem_tests ${TDEM_TEST_SOURCES})
+target_link_libraries(tdem_tests PRIVATE tdem_lib GTest::gtest_main)
+target_compile_definitions(tdem_tests PRIVATE
+  TDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TDEM_BINARY="$<TARGET_FILE:tdem>")
+add_dependencies(tdem_tests tdem)
+gtest_discover_tests(tdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
