@@ -4,6 +4,7 @@
 // Particle–particle and particle–wall contacts share it (a wall has R = m = infinity).
 #include <cmath>
 
+#include "tdem/contact/contact_history.hpp"
 #include "tdem/core/vec.hpp"
 #include "tdem/state/material.hpp"
 
@@ -38,15 +39,29 @@ struct ContactOutput {
   double conductance;    ///< H = 2 k_ij a [W/K]
   double slip_heat;      ///< energy removed by Coulomb slip in this step [J]
   double damping_work;   ///< energy removed by viscous damping in this step [J]
+  /// tangential work not stored in the spring during stick: the incremental Mindlin spring
+  /// gains or loses energy when its stiffness changes with the contact radius [J]
+  double stiffness_work;
   double rolling_work;   ///< energy removed by rolling resistance in this step [J]
   double elastic_energy; ///< stored normal + tangential elastic energy after the step [J]
   double normal_force;   ///< F_n >= 0 [N]
 };
 
-/// Evaluates the contact and advances its tangential spring `xi` [m] by one step dt [s].
+/// Tangential relative velocity of the contact points [m/s].
+template <int D>
+inline Vec<D> tangential_velocity(const ContactInput<D>& in) {
+  const Vec<D> v_c = in.v_rel + cross(in.r_i * in.w_i + in.r_j * in.w_j, in.n);
+  return v_c - dot(v_c, in.n) * in.n;
+}
+
+/// Evaluates the contact and advances its history `h` by one step dt [s]. Dissipation is
+/// booked over the step with the trapezoidal rule: half from the previous step's forces,
+/// half from this step's, both times this step's relative displacement.
 template <int D>
 inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in, const PairParams& p,
-                                         const ContactOptions& opt, Vec<D>& xi, double dt) {
+                                         const ContactOptions& opt, ContactHistory<D>& h,
+                                         double dt) {
+  Vec<D>& xi = h.xi;
   ContactOutput<D> out{};
   const Vec<D>& n = in.n;
   const double a = std::sqrt(in.r_eff * in.delta);  // contact radius [m]
@@ -62,36 +77,51 @@ inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in, const PairPa
   double f_n = f_elastic + gamma_n * delta_dot;
   if (f_n < 0.0) f_n = 0.0;
   out.normal_force = f_n;
-  out.damping_work = (f_n - f_elastic) * delta_dot * dt;
+  const double f_nd = f_n - f_elastic;  // dashpot force actually applied (after the clamp)
+  out.damping_work = 0.5 * (h.normal_damping + f_nd) * delta_dot * dt;
 
   // Tangential: relative velocity of the contact points, spring kept in the tangent plane.
-  const Vec<D> v_c = in.v_rel + cross(in.r_i * in.w_i + in.r_j * in.w_j, n);
-  const Vec<D> v_t = v_c - dot(v_c, n) * n;
+  const Vec<D> v_t = tangential_velocity(in);
   const double xi_len_old = norm(xi);
   xi -= dot(xi, n) * n;
   if (const double len = norm(xi); len > 0.0) xi *= xi_len_old / len;
   xi += v_t * dt;
 
   const double f_max = p.friction * f_n;
-  const Vec<D> f_spring = -s_t * xi;
+  Vec<D> f_spring = -s_t * xi;
   const double f_spring_len = norm(f_spring);
   Vec<D> f_t;
+  bool sliding = false;
   if (f_spring_len > f_max) {
-    // Gross slip: the spring is cut back to the Coulomb limit; what it loses is slip heat.
+    // Gross slip: the spring is cut back to the Coulomb limit and the dashpot is idle.
     const double scale = f_spring_len > 0.0 ? f_max / f_spring_len : 0.0;
-    const Vec<D> xi_new = xi * scale;
-    out.slip_heat = 0.5 * s_t * (norm2(xi) - norm2(xi_new));
-    xi = xi_new;
-    f_t = f_spring * scale;
+    xi *= scale;
+    f_spring *= scale;
+    f_t = f_spring;
+    sliding = true;
   } else {
     // Stick: spring plus dashpot, the total still bounded by Coulomb.
     f_t = f_spring - gamma_t * v_t;
     const double f_t_len = norm(f_t);
     if (f_t_len > f_max && f_t_len > 0.0) f_t *= f_max / f_t_len;
-    out.damping_work -= dot(f_t - f_spring, v_t) * dt;
   }
+  const Vec<D> f_td = f_t - f_spring;
+  const double spring_energy = 0.5 * s_t * norm2(xi);
+  out.damping_work -= 0.5 * dot(h.tangential_damping + f_td, v_t) * dt;
+  // Work the spring force takes out of the relative motion, less what the spring stored:
+  // in slip this is the slip heat (mu F_n |v_t| dt in steady sliding).
+  const double spring_excess =
+      -0.5 * dot(h.spring_force + f_spring, v_t) * dt - (spring_energy - h.spring_energy);
+  if (sliding)
+    out.slip_heat = spring_excess;
+  else
+    out.stiffness_work = spring_excess;
+  h.spring_force = f_spring;
+  h.tangential_damping = f_td;
+  h.normal_damping = f_nd;
+  h.spring_energy = spring_energy;
   out.force = f_t - f_n * n;
-  out.elastic_energy = 0.4 * f_elastic * in.delta + 0.5 * s_t * norm2(xi);
+  out.elastic_energy = 0.4 * f_elastic * in.delta + spring_energy;
 
   const auto lever = cross(n, f_t);
   out.torque_i = in.r_i * lever;
@@ -110,6 +140,24 @@ inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in, const PairPa
 
   if (opt.conduction) out.conductance = 2.0 * p.conductivity * a * opt.contact_radius_factor;
   return out;
+}
+
+}  // namespace tdem
+
+namespace tdem {
+
+/// Books the second half of the last step of a contact that has just opened (its forces
+/// of the previous step work over this step's displacement) and clears the history.
+/// `in` needs n, v_rel, r_i, r_j, w_i, w_j. Returns the energy removed [J] by the dashpots
+/// (damping) and by the spring (stiffness), through the two references.
+template <int D>
+inline void release_contact(const ContactInput<D>& in, ContactHistory<D>& h, double dt,
+                            double& damping_work, double& stiffness_work) {
+  const Vec<D> v_t = tangential_velocity(in);
+  damping_work = 0.5 * h.normal_damping * dot(in.v_rel, in.n) * dt -
+                 0.5 * dot(h.tangential_damping, v_t) * dt;
+  stiffness_work = -0.5 * dot(h.spring_force, v_t) * dt + h.spring_energy;
+  h = ContactHistory<D>{};
 }
 
 }  // namespace tdem

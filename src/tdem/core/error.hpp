@@ -29,11 +29,14 @@ class InputError : public std::runtime_error {
  private:
   static std::string format(const std::string& file, int line, const std::string& key,
                             const std::string& message) {
-    std::string s = file.empty() ? std::string("<input>") : file;
-    if (line > 0) s += ":" + std::to_string(line);
-    s += ": ";
-    if (!key.empty()) s += "'" + key + "': ";
-    return s + message;
+    std::string s;
+    s.reserve(file.size() + key.size() + message.size() + 24);
+    s.append(file.empty() ? "<input>" : file.c_str());
+    if (line > 0) s.append(":").append(std::to_string(line));
+    s.append(": ");
+    if (!key.empty()) s.append("'").append(key).append("': ");
+    s.append(message);
+    return s;
   }
   std::string m_file;
   int m_line;

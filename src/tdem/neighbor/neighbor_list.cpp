@@ -122,7 +122,7 @@ void NeighborList<D>::build(const std::vector<Vec<D>>& x, const std::vector<doub
   }
 
   // Carry the history over: rows of old and new list are both sorted by partner.
-  m_new_history.assign(m_new_partners.size(), Vec<D>{});
+  m_new_history.assign(m_new_partners.size(), ContactHistory<D>{});
   std::vector<double> new_conductance(m_new_partners.size(), 0.0);
   if (m_offsets.size() == n + 1) {
     for (std::size_t i = 0; i < n; ++i) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "tdem/contact/contact_history.hpp"
 #include "tdem/core/vec.hpp"
 
 namespace tdem {
@@ -31,9 +32,9 @@ class NeighborList {
   const std::vector<std::uint32_t>& partners() const { return m_partners; }
   long builds() const { return m_builds; }
 
-  /// Tangential spring per listed pair [m]; zero for pairs not in contact.
-  std::vector<Vec<D>>& history() { return m_history; }
-  const std::vector<Vec<D>>& history() const { return m_history; }
+  /// Contact history per listed pair; cleared for pairs not in contact.
+  std::vector<ContactHistory<D>>& history() { return m_history; }
+  const std::vector<ContactHistory<D>>& history() const { return m_history; }
   /// Conductance per listed pair from the last force evaluation [W/K]; 0 when apart.
   std::vector<double>& conductance() { return m_conductance; }
   const std::vector<double>& conductance() const { return m_conductance; }
@@ -43,13 +44,13 @@ class NeighborList {
   long m_builds = 0;
   std::vector<std::uint32_t> m_offsets;   // CSR row starts, size N + 1
   std::vector<std::uint32_t> m_partners;  // partner index j > i
-  std::vector<Vec<D>> m_history;
+  std::vector<ContactHistory<D>> m_history;
   std::vector<double> m_conductance;
   std::vector<Vec<D>> m_x_build;          // positions at the last build
   std::vector<double> m_r_build;          // radii at the last build
   // scratch reused between builds (no allocation in steady state)
   std::vector<std::uint32_t> m_cell_start, m_cell_items, m_new_offsets, m_new_partners;
-  std::vector<Vec<D>> m_new_history;
+  std::vector<ContactHistory<D>> m_new_history;
 };
 
 }  // namespace tdem

@@ -42,7 +42,7 @@ void Simulation<D>::setup() {
   if (params.skin <= 0.0) params.skin = n > 0 ? 0.25 * r_sum / static_cast<double>(n) : 0.0;
   m_list.set_skin(params.skin);
   m_list.build(p.x, p.radius);
-  m_wall_history.assign(walls.size(), std::vector<Vec<D>>(n, Vec<D>{}));
+  m_wall_history.assign(walls.size(), std::vector<ContactHistory<D>>(n));
   m_wall_conductance.assign(walls.size(), std::vector<double>(n, 0.0));
   m_wall_flux.assign(walls.size(), std::vector<double>(n, 0.0));
   m_wall_force_old.assign(walls.size(), Vec<D>{});
@@ -64,7 +64,7 @@ void Simulation<D>::setup() {
 
 template <int D>
 void Simulation<D>::clear_wall_history() {
-  for (auto& h : m_wall_history) std::fill(h.begin(), h.end(), Vec<D>{});
+  for (auto& h : m_wall_history) std::fill(h.begin(), h.end(), ContactHistory<D>{});
 }
 
 template <int D>
@@ -149,7 +149,17 @@ void Simulation<D>::pair_kernel(double dt) {
       const double dist2 = norm2(d);
       const double r_sum = p.radius[i] + p.radius[j];
       if (dist2 >= r_sum * r_sum) {
-        history[k] = Vec<D>{};
+        if (history[k].active()) {
+          ContactInput<D> in;
+          in.n = d / std::sqrt(dist2);
+          in.r_i = p.radius[i];
+          in.r_j = p.radius[j];
+          in.v_rel = p.v[i] - p.v[j];
+          in.w_i = p.w[i];
+          in.w_j = p.w[j];
+          book_release(history[k], in, materials.pair(p.material[i], p.material[j]), i, j,
+                       nullptr, dt);
+        }
         conductance[k] = 0.0;
         continue;
       }
@@ -184,21 +194,7 @@ void Simulation<D>::pair_kernel(double dt) {
       m_conductance_sum[j] += out.conductance;
       m_elastic += out.elastic_energy;
 
-      const double friction_j = out.slip_heat + out.rolling_work;
-      if (params.frictional_heat) {
-        p.heat_pending[i] += pp.heat_share_i * friction_j;
-        p.heat_pending[j] += (1.0 - pp.heat_share_i) * friction_j;
-        m_friction_heat += friction_j;
-      } else {
-        m_dissipated += friction_j;
-      }
-      if (params.damping_heat) {
-        p.heat_pending[i] += pp.heat_share_i * out.damping_work;
-        p.heat_pending[j] += (1.0 - pp.heat_share_i) * out.damping_work;
-        m_damping_heat += out.damping_work;
-      } else {
-        m_dissipated += out.damping_work;
-      }
+      book_dissipation(out, pp, i, j, nullptr);
       ++m_stats.particle_contacts;
       m_stats.max_overlap_ratio =
           std::max(m_stats.max_overlap_ratio, in.delta / std::min(in.r_i, in.r_j));
@@ -222,7 +218,14 @@ void Simulation<D>::wall_kernel(double dt) {
       wall_h[i] = 0.0;
       wall_q[i] = 0.0;
       if (!w.touch(p.x[i], p.radius[i], in.delta, in.n)) {
-        hist[i] = Vec<D>{};
+        if (hist[i].active()) {
+          in.r_i = p.radius[i];
+          in.r_j = 0.0;
+          in.v_rel = p.v[i] - w.velocity;
+          in.w_i = p.w[i];
+          in.w_j = Spin<D>{};
+          book_release(hist[i], in, materials.pair(p.material[i], w.material), i, 0, &w, dt);
+        }
         continue;
       }
       in.r_i = p.radius[i];
@@ -259,23 +262,46 @@ void Simulation<D>::wall_kernel(double dt) {
         p.heat_rate[i] += q;
         wall_q[i] = q;
       }
-      const double friction_j = out.slip_heat + out.rolling_work;
-      if (params.frictional_heat) {
-        p.heat_pending[i] += pp.heat_share_i * friction_j;
-        w.heat += (1.0 - pp.heat_share_i) * friction_j;
-        m_friction_heat += friction_j;
-      } else {
-        m_dissipated += friction_j;
-      }
-      if (params.damping_heat) {
-        p.heat_pending[i] += pp.heat_share_i * out.damping_work;
-        w.heat += (1.0 - pp.heat_share_i) * out.damping_work;
-        m_damping_heat += out.damping_work;
-      } else {
-        m_dissipated += out.damping_work;
-      }
+      book_dissipation(out, pp, i, 0, &w);
     }
   }
+}
+
+template <int D>
+void Simulation<D>::book_dissipation(const ContactOutput<D>& out, const PairParams& pp,
+                                     std::size_t i, std::size_t j, Wall<D>* wall) {
+  auto& p = particles;
+  auto share = [&](double joules) {
+    p.heat_pending[i] += pp.heat_share_i * joules;
+    if (wall)
+      wall->heat += (1.0 - pp.heat_share_i) * joules;
+    else
+      p.heat_pending[j] += (1.0 - pp.heat_share_i) * joules;
+  };
+  const double friction_j = out.slip_heat + out.rolling_work;
+  if (params.frictional_heat) {
+    share(friction_j);
+    m_friction_heat += friction_j;
+  } else {
+    m_dissipated += friction_j;
+  }
+  if (params.damping_heat) {
+    share(out.damping_work);
+    m_damping_heat += out.damping_work;
+  } else {
+    m_dissipated += out.damping_work;
+  }
+  m_dissipated += out.stiffness_work;
+  m_mindlin_work += out.stiffness_work;
+}
+
+template <int D>
+void Simulation<D>::book_release(ContactHistory<D>& h, const ContactInput<D>& in,
+                                 const PairParams& pp, std::size_t i, std::size_t j,
+                                 Wall<D>* wall, double dt) {
+  ContactOutput<D> out{};
+  release_contact(in, h, dt, out.damping_work, out.stiffness_work);
+  book_dissipation(out, pp, i, j, wall);
 }
 
 template <int D>
@@ -387,6 +413,7 @@ EnergyLedger Simulation<D>::ledger() const {
   e.dissipated = m_dissipated;
   e.friction_heat = m_friction_heat;
   e.damping_heat = m_damping_heat;
+  e.mindlin_work = m_mindlin_work;
   return e;
 }
 

@@ -66,12 +66,19 @@ class Simulation {
   void compute_forces(double dt_history);
   void pair_kernel(double dt_history);
   void wall_kernel(double dt_history);
+  /// Books the dissipation of one evaluated contact (shares heat between i and the body j,
+  /// which is a particle index or, when `wall` is set, that wall).
+  void book_dissipation(const ContactOutput<D>& out, const PairParams& pp, std::size_t i,
+                        std::size_t j, Wall<D>* wall);
+  /// Books the last half-step of a contact that has just opened, then clears its history.
+  void book_release(ContactHistory<D>& h, const ContactInput<D>& in, const PairParams& pp,
+                    std::size_t i, std::size_t j, Wall<D>* wall, double dt);
   void update_temperatures(double dt_thermal);
   void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
   void apply_thermal_expansion();
 
   NeighborList<D> m_list;
-  std::vector<std::vector<Vec<D>>> m_wall_history;  // per wall, per particle [m]
+  std::vector<std::vector<ContactHistory<D>>> m_wall_history;  // per wall, per particle
   std::vector<std::vector<double>> m_wall_conductance;  // per wall, per particle [W/K]
   std::vector<std::vector<double>> m_wall_flux;         // per wall, per particle inflow [W]
   std::vector<Vec<D>> m_wall_force_old;             // wall forces of the previous step [N]
@@ -85,6 +92,7 @@ class Simulation {
   double m_dissipated = 0.0;
   double m_friction_heat = 0.0;
   double m_damping_heat = 0.0;
+  double m_mindlin_work = 0.0;
   double m_heat_thermostats = 0.0;
   double m_elastic = 0.0;  // stored contact energy at the last force evaluation [J]
   ContactStats m_stats;
