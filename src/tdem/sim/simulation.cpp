@@ -390,6 +390,56 @@ double Simulation<D>::thermal_step_limit() const {
 }
 
 template <int D>
+ConductanceGraph Simulation<D>::conductance_graph() const {
+  const auto& p = particles;
+  const std::size_t n = p.size();
+  const auto& offsets = m_list.offsets();
+  const auto& partners = m_list.partners();
+  const auto& h = m_list.conductance();
+  ConductanceGraph g;
+  g.heat_capacity = p.heat_capacity;
+  g.boundary_conductance.assign(n, 0.0);
+  g.boundary_heat.assign(n, 0.0);
+  g.source.assign(n, 0.0);
+  g.fixed.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) g.fixed[i] = p.fixed_temperature(i) ? 1 : 0;
+  // degree count, then fill both directions of every conducting contact
+  std::vector<std::uint32_t> degree(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
+      if (h[k] > 0.0) {
+        ++degree[i];
+        ++degree[partners[k]];
+      }
+  g.offsets.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) g.offsets[i + 1] = g.offsets[i] + degree[i];
+  g.neighbors.resize(g.offsets[n]);
+  g.conductance.resize(g.offsets[n]);
+  std::vector<std::uint32_t> fill(g.offsets.begin(), g.offsets.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+      if (h[k] <= 0.0) continue;
+      const std::uint32_t j = partners[k];
+      g.neighbors[fill[i]] = j;
+      g.conductance[fill[i]++] = h[k];
+      g.neighbors[fill[j]] = static_cast<std::uint32_t>(i);
+      g.conductance[fill[j]++] = h[k];
+    }
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const Wall<D>& w = walls[k];
+    for (std::size_t i = 0; i < n; ++i) {
+      if (w.thermal == WallThermal::fixed_temperature) {
+        g.boundary_conductance[i] += m_wall_conductance[k][i];
+        g.boundary_heat[i] += m_wall_conductance[k][i] * w.temperature;
+      } else if (w.thermal == WallThermal::heat_flux) {
+        g.source[i] += m_wall_flux[k][i];
+      }
+    }
+  }
+  return g;
+}
+
+template <int D>
 EnergyLedger Simulation<D>::ledger() const {
   const auto& p = particles;
   EnergyLedger e;

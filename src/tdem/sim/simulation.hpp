@@ -8,6 +8,7 @@
 #include "tdem/sim/sim_params.hpp"
 #include "tdem/state/material.hpp"
 #include "tdem/state/particle_store.hpp"
+#include "tdem/thermal/conductance_graph.hpp"
 #include "tdem/wall/wall.hpp"
 
 namespace tdem {
@@ -57,6 +58,11 @@ class Simulation {
   /// Explicit thermal stability limit min_i m_i c_i / sum_j H_ij from the last force
   /// evaluation [s]; +inf when nothing conducts.
   double thermal_step_limit() const;
+
+  /// The contact network of the last force evaluation as a conductance graph (for the
+  /// relaxation stage and the effective-conductivity tool). Wall contacts become reservoir
+  /// links (fixed-temperature walls) or constant sources (heat-flux walls).
+  ConductanceGraph conductance_graph() const;
 
   /// Resets the tangential history of particle i with every wall (used by tests and
   /// generators that place particles by hand).

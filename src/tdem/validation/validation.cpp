@@ -39,6 +39,7 @@ const std::vector<Case>& all_cases() {
     std::vector<Case> c;
     register_mechanics_cases(c);
     register_thermal_cases(c);
+    register_relaxation_cases(c);
     return c;
   }();
   return cases;

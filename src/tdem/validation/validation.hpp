@@ -45,5 +45,6 @@ const Case* find_case(const std::string& name);
 // Case groups (each in its own file).
 void register_mechanics_cases(std::vector<Case>& cases);
 void register_thermal_cases(std::vector<Case>& cases);
+void register_relaxation_cases(std::vector<Case>& cases);
 
 }  // namespace tdem::validation
