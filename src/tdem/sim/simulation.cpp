@@ -63,6 +63,23 @@ void Simulation<D>::setup() {
 }
 
 template <int D>
+void Simulation<D>::rescale_radii(double factor) {
+  auto& p = particles;
+  const double f3 = D == 3 || params.mass_model == MassModel2D::sphere ? factor * factor * factor
+                                                                       : factor * factor;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.radius0[i] *= factor;
+    p.radius[i] *= factor;
+    p.mass[i] *= f3;
+    p.inertia[i] *= f3 * factor * factor;
+    p.heat_capacity[i] *= f3;
+  }
+  if (m_list.needs_rebuild(p.x, p.radius)) m_list.build(p.x, p.radius);
+  compute_forces(0.0);
+  m_initial_energy = ledger().total();
+}
+
+template <int D>
 void Simulation<D>::clear_wall_history() {
   for (auto& h : m_wall_history) std::fill(h.begin(), h.end(), ContactHistory<D>{});
 }
@@ -458,6 +475,7 @@ EnergyLedger Simulation<D>::ledger() const {
     }
     e.heat_walls += w.heat;
   }
+  e.heat_walls += m_external_wall_heat;
   e.elastic = m_elastic;
   e.heat_thermostats = m_heat_thermostats;
   e.dissipated = m_dissipated;

@@ -64,6 +64,26 @@ class Simulation {
   /// links (fixed-temperature walls) or constant sources (heat-flux walls).
   ConductanceGraph conductance_graph() const;
 
+  /// Scales every reference radius by `factor` (radius-growth filling); masses, inertia and
+  /// heat capacities follow. The ledger's reference is reset (growth does work that no
+  /// account holds).
+  void rescale_radii(double factor);
+  /// Re-evaluates forces, heat rates and conductances at the current state without
+  /// advancing contact history (after a change made from outside the step).
+  void refresh_forces() { compute_forces(0.0); }
+  /// Advances the clock by a relaxation stage's physical time [s] (no mechanics).
+  void advance_clock(double seconds) { m_time += seconds; }
+  /// Sets the ledger's reference to the current total (a new stage starts its account).
+  void reset_ledger_reference() { m_initial_energy = ledger().total(); }
+  /// Radii from temperatures: R = R0 (1 + alpha (T - T_ref)).
+  void apply_thermal_expansion();
+  /// Books heat delivered from outside the step (the relaxation stage's wall and
+  /// thermostat exchange) [J].
+  void add_external_heat(double to_walls, double to_thermostats) {
+    m_heat_thermostats += to_thermostats;
+    m_external_wall_heat += to_walls;
+  }
+
   /// Resets the tangential history of particle i with every wall (used by tests and
   /// generators that place particles by hand).
   void clear_wall_history();
@@ -81,7 +101,6 @@ class Simulation {
                     std::size_t i, std::size_t j, Wall<D>* wall, double dt);
   void update_temperatures(double dt_thermal);
   void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
-  void apply_thermal_expansion();
 
   NeighborList<D> m_list;
   std::vector<std::vector<ContactHistory<D>>> m_wall_history;  // per wall, per particle
@@ -99,6 +118,7 @@ class Simulation {
   double m_friction_heat = 0.0;
   double m_damping_heat = 0.0;
   double m_mindlin_work = 0.0;
+  double m_external_wall_heat = 0.0;  // wall heat booked by relaxation stages [J]
   double m_heat_thermostats = 0.0;
   double m_elastic = 0.0;  // stored contact energy at the last force evaluation [J]
   ContactStats m_stats;
