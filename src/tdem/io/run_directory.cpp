@@ -1,0 +1,74 @@
+#include "tdem/io/run_directory.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+#include "tdem/core/error.hpp"
+
+namespace tdem::io {
+
+namespace fs = std::filesystem;
+
+bool is_run_output_name(const std::string& f) {
+  if (f == "energy.csv" || f == "run.log" || f == "summary.json" || f == "scenario.resolved.toml")
+    return true;
+  if (f.starts_with("snapshot_") && f.ends_with(".csv")) return true;
+  return f.starts_with(".") && f.ends_with(".tmp");
+}
+
+void RunDirectory::check(const std::string& dir, bool force) {
+  if (dir.empty()) throw InputError("", 0, "--out", "the output folder name is empty");
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (!fs::exists(st)) return;
+  if (!fs::is_directory(st)) throw InputError(dir, 0, "--out", "exists and is not a folder");
+  if (force) return;
+  if (!fs::is_empty(dir, ec) || ec)
+    throw InputError(dir, 0, "--out",
+                     "the folder exists and is not empty; choose another folder or pass --force "
+                     "to replace the outputs of an earlier run there");
+}
+
+RunDirectory RunDirectory::create(const std::string& dir, bool force) {
+  check(dir, force);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw InputError(dir, 0, "--out", "cannot create the folder: " + ec.message());
+  if (force) {
+    std::vector<fs::path> stale;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.is_regular_file() && is_run_output_name(e.path().filename().string()))
+        stale.push_back(e.path());
+    for (const auto& p : stale) fs::remove(p, ec);
+  }
+  return RunDirectory(fs::path(dir));
+}
+
+void RunDirectory::write_file(const std::string& name, std::string_view content) const {
+  write_file_atomically(m_path / name, content);
+}
+
+void write_file_atomically(const fs::path& target, std::string_view content) {
+  std::string tmp_name = ".";
+  tmp_name += target.filename().string();
+  tmp_name += ".tmp";
+  const fs::path tmp = target.parent_path() / tmp_name;
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) throw std::runtime_error("writing " + tmp.string() + " failed (disk full?)");
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot rename " + tmp.string() + " to " + target.string());
+  }
+}
+
+}  // namespace tdem::io

@@ -1,0 +1,49 @@
+#include "tdem/io/snapshot_csv.hpp"
+
+#include <fmt/format.h>
+
+#include <iterator>
+
+namespace tdem::io {
+
+std::string snapshot_name(long index) {
+  return fmt::format("snapshot_{:06d}.csv", index);
+}
+
+template <int D>
+std::string snapshot_header() {
+  if constexpr (D == 2) {
+    return "id,x,y,vx,vy,w,radius,temperature,heat_rate,material\n";
+  } else {
+    return "id,x,y,z,vx,vy,vz,wx,wy,wz,radius,temperature,heat_rate,material\n";
+  }
+}
+
+template <int D>
+std::string snapshot_csv(const Simulation<D>& sim) {
+  const auto& p = sim.particles;
+  fmt::memory_buffer out;
+  const std::string header = snapshot_header<D>();
+  out.append(header.data(), header.data() + header.size());
+  auto it = std::back_inserter(out);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    fmt::format_to(it, "{}", p.id[i]);
+    for (int d = 0; d < D; ++d) fmt::format_to(it, ",{:.10g}", p.x[i][d]);
+    for (int d = 0; d < D; ++d) fmt::format_to(it, ",{:.8g}", p.v[i][d]);
+    if constexpr (D == 2) {
+      fmt::format_to(it, ",{:.8g}", p.w[i]);
+    } else {
+      for (int d = 0; d < 3; ++d) fmt::format_to(it, ",{:.8g}", p.w[i][d]);
+    }
+    fmt::format_to(it, ",{:.10g},{:.10g},{:.6g},{}\n", p.radius[i], p.temperature[i],
+                   p.heat_rate[i], sim.materials[p.material[i]].name);
+  }
+  return fmt::to_string(out);
+}
+
+template std::string snapshot_header<2>();
+template std::string snapshot_header<3>();
+template std::string snapshot_csv<2>(const Simulation<2>&);
+template std::string snapshot_csv<3>(const Simulation<3>&);
+
+}  // namespace tdem::io

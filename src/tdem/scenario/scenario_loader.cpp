@@ -1,0 +1,317 @@
+#include "tdem/scenario/scenario_loader.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tdem/core/error.hpp"
+#include "tdem/scenario/particle_sources.hpp"
+#include "tdem/scenario/scenario_checks.hpp"
+#include "tdem/scenario/scenario_sections.hpp"
+#include "tdem/scenario/toml_reader.hpp"
+
+namespace tdem::scenario {
+
+int ScenarioConfig::material_index(const std::string& name) const {
+  for (std::size_t i = 0; i < materials.size(); ++i)
+    if (materials[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+bool is_plain_name(const std::string& name) {
+  if (name.empty()) return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-' || c == '.';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+void require_material(TableReader& r, const ScenarioConfig& cfg, const char* key,
+                      const std::string& name) {
+  if (cfg.material_index(name) >= 0) return;
+  std::string defined;
+  for (const auto& m : cfg.materials) defined += (defined.empty() ? "" : ", ") + m.name;
+  r.fail(key, fmt::format("material \"{}\" is not defined; defined materials: {}", name,
+                          defined.empty() ? "(none)" : defined));
+}
+
+namespace {
+
+constexpr long kMaxLong = 9'000'000'000'000'000'000L;
+
+void read_simulation(TableReader& r, SimulationConfig& s) {
+  s.dimension = static_cast<int>(r.integer("dimension", 3, 2, 3));
+  const int dim = s.dimension;
+  s.duration = r.required_number("duration", Range::positive("duration"));
+  s.dt = r.optional_number("dt", Range::positive("dt"));
+  s.dt_safety = r.number("dt_safety", 0.2, Range::left_open(0.0, 1.0, "dt_safety"));
+  s.impact_speed = r.number("impact_speed", 1.0, Range::positive("impact_speed"));
+  Vec3d g{};
+  g[dim - 1] = -9.81;
+  s.gravity = r.vector("gravity", dim, g);
+  s.skin = r.number("skin", 0.0, Range::non_negative("skin"));
+  const bool has_model = r.has("mass_model_2d"), has_thickness = r.has("thickness");
+  if (dim == 3 && has_model) r.fail("mass_model_2d", "is only used when dimension = 2");
+  if (dim == 3 && has_thickness) r.fail("thickness", "is only used when dimension = 2");
+  const std::string model = r.choice("mass_model_2d", "sphere", {"sphere", "cylinder"});
+  s.mass_model_2d = model == "cylinder" ? MassModel2D::cylinder : MassModel2D::sphere;
+  if (s.mass_model_2d == MassModel2D::cylinder) {
+    s.thickness = r.required_number("thickness", Range::positive("thickness"));
+  } else if (has_thickness) {
+    r.fail("thickness", "is only used with mass_model_2d = \"cylinder\"");
+  }
+  const std::string damping = r.choice("damping_model", "calibrated", {"calibrated", "liggghts"});
+  s.damping_model = damping == "liggghts" ? DampingModel::liggghts : DampingModel::calibrated;
+  s.rolling_resistance = r.boolean("rolling_resistance", false);
+  s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, kMaxLong));
+  if (s.dt && s.duration / *s.dt > 1e12)
+    r.fail("dt", fmt::format("{} s would take {:.3g} steps for duration = {} s; expected at "
+                             "most 1e12 steps",
+                             *s.dt, s.duration / *s.dt, s.duration));
+}
+
+void read_thermal(TableReader& r, ThermalConfig& t) {
+  t.enabled = r.boolean("enabled", true);
+  t.frictional_heat = r.boolean("frictional_heat", true);
+  t.damping_heat = r.boolean("damping_heat", false);
+  t.thermal_expansion = r.boolean("thermal_expansion", false);
+  t.initial_temperature =
+      r.number("initial_temperature", 300.0, Range::positive("initial_temperature"));
+  t.reference_temperature = r.number("reference_temperature", t.initial_temperature,
+                                     Range::positive("reference_temperature"));
+  t.interval = static_cast<int>(r.integer("interval", 1, 1, 1'000'000'000));
+  t.substep = r.boolean("substep", false);
+  t.contact_radius_correction =
+      r.optional_number("contact_radius_correction", Range::positive("E_real"));
+  t.contact_radius_correction_line = r.line_of("contact_radius_correction");
+  t.conduction = r.boolean("conduction", true);
+}
+
+Material read_material(TableReader& r) {
+  Material m;
+  m.name = r.required_string("name");
+  if (!is_plain_name(m.name))
+    r.fail("name",
+           fmt::format("\"{}\" may only contain letters, digits, '_', '-' and '.'", m.name));
+  m.density = r.number("density", m.density, Range::positive("rho"));
+  m.youngs_modulus = r.number("youngs_modulus", m.youngs_modulus, Range::positive("E"));
+  m.poisson_ratio = r.number("poisson_ratio", m.poisson_ratio, Range::open(-1.0, 0.5, "nu"));
+  m.restitution = r.number("restitution", m.restitution, Range::left_open(0.0, 1.0, "e"));
+  m.friction = r.number("friction", m.friction, Range::non_negative("mu"));
+  m.rolling_friction =
+      r.number("rolling_friction", m.rolling_friction, Range::non_negative("mu_r"));
+  m.conductivity = r.number("conductivity", m.conductivity, Range::non_negative("k"));
+  m.specific_heat = r.number("specific_heat", m.specific_heat, Range::positive("c"));
+  m.expansion = r.number("expansion", m.expansion, Range::open(-1e-2, 1e-2, "alpha"));
+  return m;
+}
+
+MaterialPairConfig read_material_pair(TableReader& r, const ScenarioConfig& cfg) {
+  MaterialPairConfig p;
+  p.line = r.line();
+  const auto names = r.string_list("materials");
+  if (names.size() != 2)
+    r.fail("materials", "expected two material names, e.g. materials = [\"iron\", \"steel\"]");
+  for (const auto& n : names) require_material(r, cfg, "materials", n);
+  p.a = names[0];
+  p.b = names[1];
+  p.restitution = r.optional_number("restitution", Range::left_open(0.0, 1.0, "e"));
+  p.friction = r.optional_number("friction", Range::non_negative("mu"));
+  p.rolling_friction = r.optional_number("rolling_friction", Range::non_negative("mu_r"));
+  if (!p.restitution && !p.friction && !p.rolling_friction)
+    r.fail("materials", "sets nothing; give restitution, friction or rolling_friction");
+  for (const auto& q : cfg.material_pairs)
+    if ((q.a == p.a && q.b == p.b) || (q.a == p.b && q.b == p.a))
+      r.fail("materials",
+             fmt::format("the pair (\"{}\", \"{}\") is already set at line {}", p.a, p.b, q.line));
+  return p;
+}
+
+Vec3d unit_vector(TableReader& r, const char* key, int dim) {
+  Vec3d v = r.required_vector(key, dim);
+  double len = 0.0;
+  for (double c : v) len += c * c;
+  len = std::sqrt(len);
+  if (!(len > 0.0) || !std::isfinite(len)) r.fail(key, "must not be the zero vector");
+  for (double& c : v) c /= len;
+  return v;
+}
+
+WallConfig read_wall(TableReader& r, const ScenarioConfig& cfg, int index) {
+  const int dim = cfg.dimension();
+  WallConfig w;
+  w.line = r.line();
+  w.name = r.string("name", fmt::format("wall{}", index));
+  if (!is_plain_name(w.name))
+    r.fail("name",
+           fmt::format("\"{}\" may only contain letters, digits, '_', '-' and '.'", w.name));
+  for (const auto& o : cfg.walls)
+    if (o.name == w.name)
+      r.fail("name", fmt::format("wall \"{}\" is already defined at line {}", w.name, o.line));
+  const std::string type = r.choice("type", "plane", {"plane", "cylinder"});
+  w.point = r.required_vector("point", dim);
+  if (type == "plane") {
+    w.kind = WallKind::plane;
+    w.normal = unit_vector(r, "normal", dim);
+  } else {
+    if (dim != 3) r.fail("type", "\"cylinder\" walls need dimension = 3");
+    w.kind = WallKind::cylinder;
+    w.normal = unit_vector(r, "axis", dim);
+    w.radius = r.required_number("radius", Range::positive("radius"));
+  }
+  w.material = r.required_string("material");
+  require_material(r, cfg, "material", w.material);
+  w.velocity = r.vector("velocity", dim, Vec3d{});
+  w.mass = r.number("mass", 0.0, Range::non_negative("mass"));
+  if (w.kind == WallKind::cylinder && w.mass > 0.0)
+    r.fail("mass", "only plane walls can be free rigid bodies (hammers)");
+  const std::string thermal =
+      r.choice("thermal", "adiabatic", {"adiabatic", "fixed_temperature", "heat_flux"});
+  const bool has_t = r.has("temperature"), has_q = r.has("heat_flux");
+  if (thermal == "fixed_temperature") {
+    w.thermal = WallThermal::fixed_temperature;
+    w.temperature = r.required_number("temperature", Range::positive("temperature"));
+  } else if (has_t) {
+    r.fail("temperature", "is only used with thermal = \"fixed_temperature\"");
+  }
+  if (thermal == "heat_flux") {
+    w.thermal = WallThermal::heat_flux;
+    w.heat_flux = r.required_number("heat_flux", Range::any("heat_flux"));
+  } else if (has_q) {
+    r.fail("heat_flux", "is only used with thermal = \"heat_flux\"");
+  }
+  return w;
+}
+
+void read_output(TableReader& r, const SimulationConfig& sim, OutputConfig& o) {
+  o.snapshot_interval = r.number("snapshot_interval", 0.0, Range::non_negative("interval"));
+  o.energy_interval = r.number("energy_interval", 0.0, Range::non_negative("interval"));
+  o.progress_interval = r.number("progress_interval", 2.0, Range::non_negative("interval"));
+  if (o.snapshot_interval > 0.0 && sim.duration / o.snapshot_interval > 1e5)
+    r.fail(
+        "snapshot_interval",
+        fmt::format("{} s would write {:.3g} snapshots; expected snapshot_interval >= "
+                    "duration / 1e5 = {} s",
+                    o.snapshot_interval, sim.duration / o.snapshot_interval, sim.duration / 1e5));
+  if (o.energy_interval > 0.0 && sim.duration / o.energy_interval > 1e6)
+    r.fail("energy_interval",
+           fmt::format("{} s would write {:.3g} rows; expected energy_interval >= duration / "
+                       "1e6 = {} s",
+                       o.energy_interval, sim.duration / o.energy_interval, sim.duration / 1e6));
+}
+
+void check_text(std::string_view text, const std::string& name) {
+  int line = 1;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    if (c == '\n') ++line;
+    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t')
+      throw InputError(name, line, "",
+                       fmt::format("binary data (byte 0x{:02x}): this is not a TOML text file", c));
+  }
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    throw InputError(name, 1, "", "the scenario file is empty");
+}
+
+}  // namespace
+
+Scenario load_scenario_text(std::string_view text, const std::string& name,
+                            const std::string& base_dir) {
+  check_text(text, name);
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(name));
+  } catch (const toml::parse_error& e) {
+    throw InputError(name, static_cast<int>(e.source().begin.line), "",
+                     fmt::format("syntax error: {}", e.description()));
+  }
+  if (root.empty())
+    throw InputError(name, 1, "", "the scenario file contains no settings (only comments)");
+
+  Scenario s;
+  ScenarioConfig& cfg = s.config;
+  cfg.file = name;
+  cfg.base_dir = base_dir;
+  TableReader top(root, name, "");
+  const toml::table* sim = top.table("simulation");
+  if (!sim)
+    throw InputError(name, 1, "simulation",
+                     "missing section [simulation] (needs at least duration)");
+  TableReader sim_reader(*sim, name, "simulation");
+  read_simulation(sim_reader, cfg.simulation);
+  sim_reader.finish();
+
+  if (const toml::table* th = top.table("thermal")) {
+    TableReader r(*th, name, "thermal");
+    read_thermal(r, cfg.thermal);
+    r.finish();
+  }
+  for (const toml::table* t : top.table_array("material")) {
+    TableReader r(*t, name, "material");
+    Material m = read_material(r);
+    if (const int k = cfg.material_index(m.name); k >= 0)
+      r.fail("name", fmt::format("material \"{}\" is already defined at line {}", m.name,
+                                 cfg.material_lines[k]));
+    r.finish();
+    cfg.materials.push_back(m);
+    cfg.material_lines.push_back(r.line());
+  }
+  if (cfg.materials.empty())
+    throw InputError(name, 1, "material",
+                     "no material defined; add at least one [[material]] with a name");
+  for (const toml::table* t : top.table_array("material_pair")) {
+    TableReader r(*t, name, "material_pair");
+    cfg.material_pairs.push_back(read_material_pair(r, cfg));
+    r.finish();
+  }
+  for (const toml::table* t : top.table_array("wall")) {
+    TableReader r(*t, name, "wall");
+    cfg.walls.push_back(read_wall(r, cfg, static_cast<int>(cfg.walls.size())));
+    r.finish();
+  }
+  for (const toml::table* t : top.table_array("particles")) {
+    TableReader r(*t, name, "particles");
+    cfg.particle_blocks.push_back(read_particle_block(r, cfg));
+    r.finish();
+  }
+  if (cfg.particle_blocks.empty())
+    throw InputError(name, 1, "particles", "no particles; add at least one [[particles]] block");
+  for (const toml::table* t : top.table_array("region")) {
+    TableReader r(*t, name, "region");
+    cfg.regions.push_back(read_region(r, cfg));
+    r.finish();
+  }
+  if (const toml::table* out = top.table("output")) {
+    TableReader r(*out, name, "output");
+    read_output(r, cfg.simulation, cfg.output);
+    r.finish();
+  }
+  top.finish();
+
+  for (std::size_t b = 0; b < cfg.particle_blocks.size(); ++b)
+    generate_block_particles(s, static_cast<int>(b));
+  apply_regions(s);
+  check_particles(s);
+  return s;
+}
+
+Scenario load_scenario_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path, 0, "", "no such scenario file");
+  if (fs::is_directory(path, ec))
+    throw InputError(path, 0, "", "is a directory, not a scenario file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot open the scenario file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const fs::path parent = fs::path(path).parent_path();
+  return load_scenario_text(text.str(), path, parent.empty() ? "." : parent.string());
+}
+
+}  // namespace tdem::scenario

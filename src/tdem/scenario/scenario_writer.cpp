@@ -1,0 +1,228 @@
+#include "tdem/scenario/scenario_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+
+namespace tdem::scenario {
+
+namespace {
+
+std::string quote(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c < 0x20 || c == 0x7f) {
+      out += fmt::format("\\u{:04x}", c);
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+std::string num(double x) {
+  return fmt::format("{}", x);
+}
+std::string boolean(bool b) {
+  return b ? "true" : "false";
+}
+
+std::string vec(const Vec3d& v, int dim) {
+  return dim == 2 ? fmt::format("[{}, {}]", v[0], v[1])
+                  : fmt::format("[{}, {}, {}]", v[0], v[1], v[2]);
+}
+
+std::string vec_list(const std::vector<Vec3d>& vs, int dim) {
+  std::string out = "[\n";
+  for (const auto& v : vs) out += "  " + vec(v, dim) + ",\n";
+  return out + "]";
+}
+
+std::string num_list(const std::vector<double>& xs) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + num(xs[i]);
+  return out + "]";
+}
+
+struct Writer {
+  std::string text;
+  void line(const std::string& key, const std::string& value) {
+    text += key + " = " + value + "\n";
+  }
+  void header(const std::string& h) { text += (text.empty() ? "" : "\n") + h + "\n"; }
+};
+
+const char* thermal_name(WallThermal t) {
+  switch (t) {
+    case WallThermal::adiabatic:
+      return "adiabatic";
+    case WallThermal::fixed_temperature:
+      return "fixed_temperature";
+    case WallThermal::heat_flux:
+      return "heat_flux";
+  }
+  return "adiabatic";
+}
+
+const char* source_name(ParticleSource s) {
+  switch (s) {
+    case ParticleSource::list:
+      return "list";
+    case ParticleSource::csv:
+      return "csv";
+    case ParticleSource::lammps_dump:
+      return "lammps_dump";
+    case ParticleSource::lattice:
+      return "lattice";
+    case ParticleSource::random:
+      return "random";
+  }
+  return "list";
+}
+
+void write_block(Writer& w, const ParticleBlockConfig& b, int dim) {
+  w.header("[[particles]]");
+  w.line("source", quote(source_name(b.source)));
+  if (!b.material.empty()) w.line("material", quote(b.material));
+  if (b.temperature) w.line("temperature", num(*b.temperature));
+  if (b.velocities.empty()) w.line("velocity", vec(b.velocity, dim));
+  w.line("fixed", boolean(b.fixed));
+  w.line("fixed_temperature", boolean(b.fixed_temperature));
+  w.line("overlap_tolerance", num(b.overlap_tolerance));
+  switch (b.source) {
+    case ParticleSource::list:
+      if (b.radius)
+        w.line("radius", num(*b.radius));
+      else
+        w.line("radii", num_list(b.radii));
+      if (!b.velocities.empty()) w.line("velocities", vec_list(b.velocities, dim));
+      w.line("positions", vec_list(b.positions, dim));
+      break;
+    case ParticleSource::csv:
+    case ParticleSource::lammps_dump: {
+      w.line("file", quote(std::filesystem::absolute(b.path).lexically_normal().string()));
+      if (!b.types.empty()) {
+        std::string t = "[";
+        for (std::size_t i = 0; i < b.types.size(); ++i) t += (i ? ", " : "") + quote(b.types[i]);
+        w.line("types", t + "]");
+      }
+      break;
+    }
+    case ParticleSource::lattice:
+      w.line("spacing", num(b.spacing));
+      w.line("counts", dim == 2
+                           ? fmt::format("[{}, {}]", b.counts[0], b.counts[1])
+                           : fmt::format("[{}, {}, {}]", b.counts[0], b.counts[1], b.counts[2]));
+      w.line("origin", vec(b.origin, dim));
+      w.line("radius", num(*b.radius));
+      break;
+    case ParticleSource::random:
+      w.line("box_min", vec(b.box_min, dim));
+      w.line("box_max", vec(b.box_max, dim));
+      w.line("count", fmt::format("{}", b.count));
+      if (b.radius) {
+        w.line("radius", num(*b.radius));
+      } else {
+        w.line("radius_min", num(b.radius_min));
+        w.line("radius_max", num(b.radius_max));
+      }
+      w.line("attempts", fmt::format("{}", b.attempts));
+      break;
+  }
+}
+
+}  // namespace
+
+std::string resolved_scenario_toml(const ScenarioConfig& cfg) {
+  const int dim = cfg.dimension();
+  Writer w;
+  w.text = "# scenario resolved by tdem " TDEM_VERSION ": every default filled in\n";
+  const SimulationConfig& s = cfg.simulation;
+  w.header("[simulation]");
+  w.line("dimension", fmt::format("{}", dim));
+  w.line("duration", num(s.duration));
+  if (s.dt) w.line("dt", num(*s.dt));
+  w.line("dt_safety", num(s.dt_safety));
+  w.line("impact_speed", num(s.impact_speed));
+  w.line("gravity", vec(s.gravity, dim));
+  w.line("skin", num(s.skin));
+  if (dim == 2) {
+    const bool cyl = s.mass_model_2d == MassModel2D::cylinder;
+    w.line("mass_model_2d", quote(cyl ? "cylinder" : "sphere"));
+    if (cyl) w.line("thickness", num(s.thickness));
+  }
+  w.line("damping_model",
+         quote(s.damping_model == DampingModel::liggghts ? "liggghts" : "calibrated"));
+  w.line("rolling_resistance", boolean(s.rolling_resistance));
+  w.line("seed", fmt::format("{}", s.seed));
+
+  const ThermalConfig& t = cfg.thermal;
+  w.header("[thermal]");
+  w.line("enabled", boolean(t.enabled));
+  w.line("conduction", boolean(t.conduction));
+  w.line("frictional_heat", boolean(t.frictional_heat));
+  w.line("damping_heat", boolean(t.damping_heat));
+  w.line("thermal_expansion", boolean(t.thermal_expansion));
+  w.line("initial_temperature", num(t.initial_temperature));
+  w.line("reference_temperature", num(t.reference_temperature));
+  w.line("interval", fmt::format("{}", t.interval));
+  w.line("substep", boolean(t.substep));
+  if (t.contact_radius_correction)
+    w.line("contact_radius_correction", num(*t.contact_radius_correction));
+
+  for (const Material& m : cfg.materials) {
+    w.header("[[material]]");
+    w.line("name", quote(m.name));
+    w.line("density", num(m.density));
+    w.line("youngs_modulus", num(m.youngs_modulus));
+    w.line("poisson_ratio", num(m.poisson_ratio));
+    w.line("restitution", num(m.restitution));
+    w.line("friction", num(m.friction));
+    w.line("rolling_friction", num(m.rolling_friction));
+    w.line("conductivity", num(m.conductivity));
+    w.line("specific_heat", num(m.specific_heat));
+    w.line("expansion", num(m.expansion));
+  }
+  for (const MaterialPairConfig& p : cfg.material_pairs) {
+    w.header("[[material_pair]]");
+    w.line("materials", fmt::format("[{}, {}]", quote(p.a), quote(p.b)));
+    if (p.restitution) w.line("restitution", num(*p.restitution));
+    if (p.friction) w.line("friction", num(*p.friction));
+    if (p.rolling_friction) w.line("rolling_friction", num(*p.rolling_friction));
+  }
+  for (const WallConfig& c : cfg.walls) {
+    w.header("[[wall]]");
+    w.line("name", quote(c.name));
+    const bool plane = c.kind == WallKind::plane;
+    w.line("type", quote(plane ? "plane" : "cylinder"));
+    w.line("point", vec(c.point, dim));
+    w.line(plane ? "normal" : "axis", vec(c.normal, dim));
+    if (!plane) w.line("radius", num(c.radius));
+    w.line("material", quote(c.material));
+    w.line("velocity", vec(c.velocity, dim));
+    w.line("mass", num(c.mass));
+    w.line("thermal", quote(thermal_name(c.thermal)));
+    if (c.thermal == WallThermal::fixed_temperature) w.line("temperature", num(c.temperature));
+    if (c.thermal == WallThermal::heat_flux) w.line("heat_flux", num(c.heat_flux));
+  }
+  for (const ParticleBlockConfig& b : cfg.particle_blocks) write_block(w, b, dim);
+  for (const RegionConfig& g : cfg.regions) {
+    w.header("[[region]]");
+    w.line("min", vec(g.min, dim));
+    w.line("max", vec(g.max, dim));
+    if (g.temperature) w.line("temperature", num(*g.temperature));
+    if (g.fixed) w.line("fixed", boolean(*g.fixed));
+    if (g.fixed_temperature) w.line("fixed_temperature", boolean(*g.fixed_temperature));
+  }
+  w.header("[output]");
+  w.line("snapshot_interval", num(cfg.output.snapshot_interval));
+  w.line("energy_interval", num(cfg.output.energy_interval));
+  w.line("progress_interval", num(cfg.output.progress_interval));
+  return w.text;
+}
+
+}  // namespace tdem::scenario
