@@ -1,0 +1,526 @@
+#include "tdem/io/vtk_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <iterator>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <system_error>
+#include <type_traits>
+#include <variant>
+
+#include "tdem/io/run_directory.hpp"
+
+namespace tdem::io {
+
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// A small in-memory unstructured grid and its serialisation (ASCII or appended raw).
+
+using Values = std::variant<std::vector<double>, std::vector<std::int64_t>,
+                            std::vector<std::int32_t>, std::vector<std::uint8_t>>;
+
+struct DataArray {
+  std::string name;
+  int components = 1;
+  Values values;
+};
+
+constexpr int kVtkVertex = 1;
+constexpr int kVtkLine = 3;
+constexpr int kVtkPolyLine = 4;
+constexpr int kVtkPolygon = 7;
+
+struct Grid {
+  std::vector<double> points;  // x, y, z per point [m]
+  std::vector<std::int64_t> connectivity;
+  std::vector<std::int64_t> offsets;  // end of each cell in connectivity
+  std::vector<std::uint8_t> types;
+  std::vector<DataArray> point_data, cell_data, field_data;
+  std::string scalars, vectors;  // active point attributes
+  std::vector<std::string> comments;
+
+  std::size_t n_points() const { return points.size() / 3; }
+  std::size_t n_cells() const { return types.size(); }
+  std::int64_t add_point(double x, double y, double z) {
+    points.insert(points.end(), {x, y, z});
+    return static_cast<std::int64_t>(n_points() - 1);
+  }
+  void add_cell(int type, const std::vector<std::int64_t>& nodes) {
+    connectivity.insert(connectivity.end(), nodes.begin(), nodes.end());
+    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+    types.push_back(static_cast<std::uint8_t>(type));
+  }
+};
+
+template <class T>
+constexpr const char* type_name() {
+  if constexpr (std::is_same_v<T, double>)
+    return "Float64";
+  else if constexpr (std::is_same_v<T, std::int64_t>)
+    return "Int64";
+  else if constexpr (std::is_same_v<T, std::int32_t>)
+    return "Int32";
+  else
+    return "UInt8";
+}
+
+bool finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+bool all_finite(const Grid& g) {
+  if (!finite(g.points)) return false;
+  for (const auto* group : {&g.point_data, &g.cell_data, &g.field_data})
+    for (const auto& a : *group)
+      if (const auto* d = std::get_if<std::vector<double>>(&a.values); d && !finite(*d))
+        return false;
+  return true;
+}
+
+/// Text safe inside an XML comment: no "--", no trailing '-'.
+std::string comment_safe(std::string s) {
+  for (std::size_t k; (k = s.find("--")) != std::string::npos;) s.replace(k, 2, "- -");
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+std::string xml_attribute(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+const char* byte_order() {
+  return std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
+}
+
+class Serializer {
+ public:
+  explicit Serializer(VtkEncoding e) : m_binary(e == VtkEncoding::raw_binary) {}
+
+  std::string run(const Grid& g) {
+    auto it = std::back_inserter(m_xml);
+    fmt::format_to(it, "<?xml version=\"1.0\"?>\n");
+    fmt::format_to(it,
+                   "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"{}\" "
+                   "header_type=\"UInt64\">\n",
+                   byte_order());
+    for (const auto& c : g.comments) fmt::format_to(it, "<!-- {} -->\n", comment_safe(c));
+    fmt::format_to(it, "<UnstructuredGrid>\n");
+    if (!g.field_data.empty()) {
+      m_xml += "<FieldData>\n";
+      for (const auto& a : g.field_data) array(a, true);
+      m_xml += "</FieldData>\n";
+    }
+    fmt::format_to(it, "<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", g.n_points(),
+                   g.n_cells());
+    m_xml += "<PointData";
+    if (!g.scalars.empty()) fmt::format_to(it, " Scalars=\"{}\"", g.scalars);
+    if (!g.vectors.empty()) fmt::format_to(it, " Vectors=\"{}\"", g.vectors);
+    m_xml += ">\n";
+    for (const auto& a : g.point_data) array(a, false);
+    m_xml += "</PointData>\n<CellData>\n";
+    for (const auto& a : g.cell_data) array(a, false);
+    m_xml += "</CellData>\n<Points>\n";
+    array("Points", 3, g.points, false);
+    m_xml += "</Points>\n<Cells>\n";
+    array("connectivity", 1, g.connectivity, false);
+    array("offsets", 1, g.offsets, false);
+    array("types", 1, g.types, false);
+    m_xml += "</Cells>\n</Piece>\n</UnstructuredGrid>\n";
+    if (m_binary) {
+      m_xml += "<AppendedData encoding=\"raw\">\n_";
+      m_xml += m_appended;
+      m_xml += "\n</AppendedData>\n";
+    }
+    m_xml += "</VTKFile>\n";
+    return std::move(m_xml);
+  }
+
+ private:
+  void array(const DataArray& a, bool field) {
+    std::visit([&](const auto& v) { array(a.name, a.components, v, field); }, a.values);
+  }
+
+  template <class T>
+  void array(const std::string& name, int components, const std::vector<T>& v, bool field) {
+    auto it = std::back_inserter(m_xml);
+    fmt::format_to(it, "<DataArray type=\"{}\" Name=\"{}\"", type_name<T>(), xml_attribute(name));
+    if (components != 1) fmt::format_to(it, " NumberOfComponents=\"{}\"", components);
+    if (field) fmt::format_to(it, " NumberOfTuples=\"{}\"", v.size() / components);
+    if (m_binary) {
+      fmt::format_to(it, " format=\"appended\" offset=\"{}\"/>\n", m_appended.size());
+      append_block(v);
+      return;
+    }
+    m_xml += " format=\"ascii\">\n";
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if constexpr (std::is_same_v<T, std::uint8_t>)
+        fmt::format_to(it, "{}", static_cast<unsigned>(v[k]));
+      else
+        fmt::format_to(it, "{}", v[k]);  // doubles: the shortest digits that round-trip
+      m_xml += (k + 1) % components == 0 ? '\n' : ' ';
+    }
+    m_xml += "</DataArray>\n";
+  }
+
+  template <class T>
+  void append_block(const std::vector<T>& v) {
+    const std::uint64_t bytes = v.size() * sizeof(T);
+    char header[sizeof bytes];
+    std::memcpy(header, &bytes, sizeof bytes);
+    m_appended.append(header, sizeof bytes);
+    if (bytes > 0) m_appended.append(reinterpret_cast<const char*>(v.data()), bytes);
+  }
+
+  bool m_binary;
+  std::string m_xml;
+  std::string m_appended;
+};
+
+std::string serialize(const Grid& g, VtkEncoding encoding) {
+  if (encoding == VtkEncoding::ascii && !all_finite(g)) encoding = VtkEncoding::raw_binary;
+  return Serializer(encoding).run(g);
+}
+
+void add_time(Grid& g, double time) {
+  g.field_data.push_back({"TimeValue", 1, std::vector<double>{time}});
+}
+
+// ---------------------------------------------------------------------------------------
+// Geometry helpers for the walls.
+
+template <int D>
+std::array<double, 3> to3(const Vec<D>& v) {
+  if constexpr (D == 2)
+    return {v[0], v[1], 0.0};
+  else
+    return {v[0], v[1], v[2]};
+}
+
+/// The particles' bounding box (centre +- radius), grown by 5 % of its largest side; a box
+/// of side 2 mm around `fallback` when there are no particles.
+template <int D>
+void bounding_box(const ParticleStore<D>& p, const Vec<D>& fallback, Vec<D>& lo, Vec<D>& hi) {
+  if (p.size() == 0) {
+    for (int d = 0; d < D; ++d) lo[d] = fallback[d] - 1e-3, hi[d] = fallback[d] + 1e-3;
+    return;
+  }
+  for (int d = 0; d < D; ++d) {
+    lo[d] = std::numeric_limits<double>::infinity();
+    hi[d] = -lo[d];
+  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int d = 0; d < D; ++d) {
+      if (!std::isfinite(p.x[i][d]) || !std::isfinite(p.radius[i])) continue;
+      lo[d] = std::min(lo[d], p.x[i][d] - p.radius[i]);
+      hi[d] = std::max(hi[d], p.x[i][d] + p.radius[i]);
+    }
+  double side = 0.0;
+  for (int d = 0; d < D; ++d) {
+    if (lo[d] > hi[d]) lo[d] = fallback[d], hi[d] = fallback[d];  // no finite particle
+    side = std::max(side, hi[d] - lo[d]);
+  }
+  const double grow = side > 0.0 ? 0.05 * side : 1e-3;
+  for (int d = 0; d < D; ++d) lo[d] -= grow, hi[d] += grow;
+}
+
+/// Two unit vectors perpendicular to the unit vector n and to each other.
+void basis(const Vec3& n, Vec3& u, Vec3& v) {
+  int k = 0;
+  for (int d = 1; d < 3; ++d)
+    if (std::abs(n[d]) < std::abs(n[k])) k = d;
+  Vec3 e{};
+  e[k] = 1.0;
+  u = cross(n, e);
+  u = u / norm(u);
+  v = cross(n, u);
+}
+
+/// The polygon where the plane (point c, unit normal n) cuts the box c +- h, in order: a
+/// large square in the plane clipped against the six faces (Sutherland-Hodgman).
+std::vector<Vec3> plane_cut(const Vec3& c, const Vec3& n, const Vec3& h) {
+  Vec3 u, v;
+  basis(n, u, v);
+  const double big = 4.0 * norm(h);
+  std::vector<Vec3> poly = {c + big * (u + v), c + big * (v - u), c - big * (u + v),
+                            c + big * (u - v)};
+  for (int d = 0; d < 3; ++d)
+    for (double side : {-1.0, 1.0}) {
+      // keep side * (x_d - c_d) <= h_d
+      auto inside = [&](const Vec3& p) { return side * (p[d] - c[d]) - h[d]; };
+      std::vector<Vec3> out;
+      for (std::size_t k = 0; k < poly.size(); ++k) {
+        const Vec3& a = poly[k];
+        const Vec3& b = poly[(k + 1) % poly.size()];
+        const double fa = inside(a), fb = inside(b);
+        if (fa <= 0.0) out.push_back(a);
+        if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0))
+          out.push_back(a + (fa / (fa - fb)) * (b - a));
+      }
+      poly = std::move(out);
+    }
+  return poly;
+}
+
+/// The segment where the line (point c, unit normal n) crosses the rectangle c +- h.
+std::array<Vec2, 2> line_cut(const Vec2& c, const Vec2& n, const Vec2& h) {
+  const Vec2 t{{-n[1], n[0]}};
+  double s = std::numeric_limits<double>::infinity();
+  for (int d = 0; d < 2; ++d)
+    if (std::abs(t[d]) > 1e-12) s = std::min(s, h[d] / std::abs(t[d]));
+  return {c - s * t, c + s * t};
+}
+
+template <int D>
+Vec<D> unit(const Vec<D>& a) {
+  const double l = norm(a);
+  return l > 0.0 ? a / l : a;
+}
+
+template <int D>
+void add_wall_geometry(Grid& g, const Wall<D>& w, const Vec<D>& lo, const Vec<D>& hi) {
+  const Vec<D> centre = 0.5 * (lo + hi);
+  const Vec<D> half = 0.5 * (hi - lo);
+  const Vec<D> n = unit(w.normal);
+  if (w.kind == WallKind::plane) {
+    const Vec<D> c = centre - dot(centre - w.point, n) * n;  // the box centre on the plane
+    if constexpr (D == 2) {
+      const auto seg = line_cut(c, n, half);
+      g.add_cell(kVtkLine,
+                 {g.add_point(seg[0][0], seg[0][1], 0.0), g.add_point(seg[1][0], seg[1][1], 0.0)});
+    } else {
+      std::vector<std::int64_t> nodes;
+      for (const Vec3& p : plane_cut(c, n, half)) nodes.push_back(g.add_point(p[0], p[1], p[2]));
+      g.add_cell(kVtkPolygon, nodes);
+    }
+    return;
+  }
+  if constexpr (D == 3) {  // cylinder: rings and axial lines over the box's axial extent
+    double s0 = std::numeric_limits<double>::infinity(), s1 = -s0;
+    for (int corner = 0; corner < 8; ++corner) {
+      Vec3 q;
+      for (int d = 0; d < 3; ++d) q[d] = (corner >> d) & 1 ? hi[d] : lo[d];
+      const double s = dot(q - w.point, n);
+      s0 = std::min(s0, s);
+      s1 = std::max(s1, s);
+    }
+    Vec3 u, v;
+    basis(n, u, v);
+    constexpr int kRings = 5, kSegments = 64, kAxial = 8;
+    auto at = [&](double s, double phi) {
+      const Vec3 p = w.point + s * n + w.radius * (std::cos(phi) * u + std::sin(phi) * v);
+      return g.add_point(p[0], p[1], p[2]);
+    };
+    for (int r = 0; r < kRings; ++r) {
+      const double s = s0 + (s1 - s0) * r / (kRings - 1);
+      std::vector<std::int64_t> ring;
+      for (int k = 0; k < kSegments; ++k)
+        ring.push_back(at(s, 2.0 * std::numbers::pi * k / kSegments));
+      ring.push_back(ring.front());
+      g.add_cell(kVtkPolyLine, ring);
+    }
+    for (int k = 0; k < kAxial; ++k) {
+      const double phi = 2.0 * std::numbers::pi * k / kAxial;
+      g.add_cell(kVtkLine, {at(s0, phi), at(s1, phi)});
+    }
+  }
+}
+
+}  // namespace
+
+// -----------------------------------------------------------------------------------------
+
+std::string pvd_collection(const std::vector<PvdEntry>& entries) {
+  std::string out = "<?xml version=\"1.0\"?>\n";
+  out += fmt::format("<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"{}\">\n",
+                     byte_order());
+  out += "<Collection>\n";
+  for (const auto& e : entries)
+    out += fmt::format("<DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", e.time,
+                       xml_attribute(e.file));
+  out += "</Collection>\n</VTKFile>\n";
+  return out;
+}
+
+template <int D>
+std::string particles_vtu(const ParticleStore<D>& p, double time, VtkEncoding encoding,
+                          const std::vector<std::string>& material_names) {
+  const std::size_t n = p.size();
+  Grid g;
+  g.comments.push_back(fmt::format("thermodem particles, dimension {}, t = {} s", D, time));
+  if (!material_names.empty()) {
+    std::string s = "material ids:";
+    for (std::size_t m = 0; m < material_names.size(); ++m)
+      s +=
+          fmt::format(" {} = {}{}", m, material_names[m], m + 1 < material_names.size() ? "," : "");
+    g.comments.push_back(s);
+  }
+  add_time(g, time);
+  g.points.reserve(3 * n);
+  std::vector<double> vel, spin;
+  vel.reserve(3 * n);
+  spin.reserve(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto x = to3(p.x[i]);
+    const auto v = to3(p.v[i]);
+    g.points.insert(g.points.end(), x.begin(), x.end());
+    vel.insert(vel.end(), v.begin(), v.end());
+    if constexpr (D == 2)
+      spin.insert(spin.end(), {0.0, 0.0, p.w[i]});
+    else
+      spin.insert(spin.end(), {p.w[i][0], p.w[i][1], p.w[i][2]});
+  }
+  g.connectivity.resize(n);
+  g.offsets.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    g.connectivity[i] = static_cast<std::int64_t>(i);
+    g.offsets[i] = static_cast<std::int64_t>(i + 1);
+  }
+  g.types.assign(n, static_cast<std::uint8_t>(kVtkVertex));
+  std::vector<std::int32_t> material(p.material.begin(), p.material.end());
+  g.scalars = "temperature";
+  g.vectors = "velocity";
+  g.point_data.push_back({"radius", 1, p.radius});
+  g.point_data.push_back({"velocity", 3, std::move(vel)});
+  g.point_data.push_back({"angular_velocity", 3, std::move(spin)});
+  g.point_data.push_back({"temperature", 1, p.temperature});
+  g.point_data.push_back({"heat_rate", 1, p.heat_rate});
+  g.point_data.push_back({"material", 1, std::move(material)});
+  g.point_data.push_back({"id", 1, p.id});
+  g.point_data.push_back({"flags", 1, p.flags});
+  return serialize(g, encoding);
+}
+
+template <int D>
+std::string walls_vtu(const std::vector<Wall<D>>& walls, const ParticleStore<D>& p, double time,
+                      VtkEncoding encoding) {
+  Grid g;
+  std::string names = fmt::format("thermodem walls, dimension {}, t = {} s; cells:", D, time);
+  Vec<D> lo, hi;
+  bounding_box(p, walls.empty() ? Vec<D>{} : walls.front().point, lo, hi);
+  std::vector<std::int32_t> index, material, thermal, contacts;
+  std::vector<double> temperature, heat, work, force, velocity;
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const Wall<D>& w = walls[k];
+    const std::size_t first = g.n_cells();
+    add_wall_geometry(g, w, lo, hi);
+    names += fmt::format(" {} = {} ({} cells){}", k, w.name, g.n_cells() - first,
+                         k + 1 < walls.size() ? "," : "");
+    for (std::size_t c = first; c < g.n_cells(); ++c) {
+      index.push_back(static_cast<std::int32_t>(k));
+      material.push_back(w.material);
+      thermal.push_back(static_cast<std::int32_t>(w.thermal));
+      contacts.push_back(w.contacts);
+      temperature.push_back(w.temperature);
+      heat.push_back(w.heat);
+      work.push_back(w.work);
+      const auto f = to3(w.force);
+      const auto v = to3(w.velocity);
+      force.insert(force.end(), f.begin(), f.end());
+      velocity.insert(velocity.end(), v.begin(), v.end());
+    }
+  }
+  g.comments.push_back(names);
+  add_time(g, time);
+  g.cell_data.push_back({"wall_index", 1, std::move(index)});
+  g.cell_data.push_back({"material", 1, std::move(material)});
+  g.cell_data.push_back({"thermal_condition", 1, std::move(thermal)});
+  g.cell_data.push_back({"temperature", 1, std::move(temperature)});
+  g.cell_data.push_back({"heat", 1, std::move(heat)});
+  g.cell_data.push_back({"work", 1, std::move(work)});
+  g.cell_data.push_back({"contacts", 1, std::move(contacts)});
+  g.cell_data.push_back({"force", 3, std::move(force)});
+  g.cell_data.push_back({"velocity", 3, std::move(velocity)});
+  return serialize(g, encoding);
+}
+
+// -----------------------------------------------------------------------------------------
+
+VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path directory, VtkEncoding encoding)
+    : m_directory(std::move(directory)), m_encoding(encoding) {
+  std::error_code ec;
+  std::filesystem::create_directories(m_directory, ec);
+  if (!std::filesystem::is_directory(m_directory))
+    throw std::runtime_error("cannot create the VTK output folder " + m_directory.string() +
+                             (ec ? ": " + ec.message() : std::string()));
+}
+
+std::string VtkSeriesWriter::snapshot_file_name(std::size_t index) {
+  return fmt::format("snapshot_{:06d}.vtu", index);
+}
+
+std::string VtkSeriesWriter::walls_file_name(std::size_t index) {
+  return fmt::format("walls_{:06d}.vtu", index);
+}
+
+template <int D>
+std::string VtkSeriesWriter::write(double time, const ParticleStore<D>& particles) {
+  const std::string name = snapshot_file_name(count());
+  write_file_atomically(m_directory / name,
+                        particles_vtu(particles, time, m_encoding, m_material_names));
+  std::vector<PvdEntry> next = m_particles;
+  next.push_back({time, name});
+  write_file_atomically(m_directory / "particles.pvd", pvd_collection(next));
+  m_particles = std::move(next);
+  return name;
+}
+
+template <int D>
+std::string VtkSeriesWriter::write(double time, const ParticleStore<D>& particles,
+                                   const std::vector<Wall<D>>& walls) {
+  const std::string name = write(time, particles);
+  const std::string walls_name = walls_file_name(count() - 1);
+  write_file_atomically(m_directory / walls_name, walls_vtu(walls, particles, time, m_encoding));
+  std::vector<PvdEntry> next = m_walls;
+  next.push_back({time, walls_name});
+  write_file_atomically(m_directory / "walls.pvd", pvd_collection(next));
+  m_walls = std::move(next);
+  return name;
+}
+
+template std::string particles_vtu<2>(const ParticleStore<2>&, double, VtkEncoding,
+                                      const std::vector<std::string>&);
+template std::string particles_vtu<3>(const ParticleStore<3>&, double, VtkEncoding,
+                                      const std::vector<std::string>&);
+template std::string walls_vtu<2>(const std::vector<Wall<2>>&, const ParticleStore<2>&, double,
+                                  VtkEncoding);
+template std::string walls_vtu<3>(const std::vector<Wall<3>>&, const ParticleStore<3>&, double,
+                                  VtkEncoding);
+template std::string VtkSeriesWriter::write<2>(double, const ParticleStore<2>&);
+template std::string VtkSeriesWriter::write<3>(double, const ParticleStore<3>&);
+template std::string VtkSeriesWriter::write<2>(double, const ParticleStore<2>&,
+                                               const std::vector<Wall<2>>&);
+template std::string VtkSeriesWriter::write<3>(double, const ParticleStore<3>&,
+                                               const std::vector<Wall<3>>&);
+
+}  // namespace tdem::io
