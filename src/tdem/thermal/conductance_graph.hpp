@@ -10,14 +10,14 @@ namespace tdem {
 
 struct ConductanceGraph {
   /// CSR adjacency, symmetric: every edge is stored in both rows.
-  std::vector<std::uint32_t> offsets;     ///< size N + 1
-  std::vector<std::uint32_t> neighbors;   ///< partner node per entry
-  std::vector<double> conductance;        ///< H_ij per entry [W/K]
-  std::vector<double> heat_capacity;      ///< m_i c_i per node [J/K]
+  std::vector<std::uint32_t> offsets;        ///< size N + 1
+  std::vector<std::uint32_t> neighbors;      ///< partner node per entry
+  std::vector<double> conductance;           ///< H_ij per entry [W/K]
+  std::vector<double> heat_capacity;         ///< m_i c_i per node [J/K]
   std::vector<double> boundary_conductance;  ///< sum of H to fixed-temperature walls [W/K]
-  std::vector<double> boundary_heat;      ///< sum of H T_wall to those walls [W]
-  std::vector<double> source;             ///< constant heat inflow per node [W]
-  std::vector<std::uint8_t> fixed;        ///< 1: temperature held (a thermostat node)
+  std::vector<double> boundary_heat;         ///< sum of H T_wall to those walls [W]
+  std::vector<double> source;                ///< constant heat inflow per node [W]
+  std::vector<std::uint8_t> fixed;           ///< 1: temperature held (a thermostat node)
 
   std::size_t nodes() const { return heat_capacity.size(); }
   std::size_t edges() const { return neighbors.size() / 2; }
@@ -32,6 +32,15 @@ struct ConductanceGraph {
         q += conductance[k] * (temperature[neighbors[k]] - temperature[i]);
       rate[i] = q;
     }
+  }
+
+  /// Heat content sum m_i c_i T_i over the free (not fixed) nodes at temperatures T [K]
+  /// [J]: what the relaxation solvers conserve, up to the heat that flows in.
+  double heat_content(const std::vector<double>& temperature) const {
+    double e = 0.0;
+    for (std::size_t i = 0; i < nodes(); ++i)
+      if (!fixed[i]) e += heat_capacity[i] * temperature[i];
+    return e;
   }
 
   /// Explicit stability limit min_i m_i c_i / (sum_j H_ij + H_boundary) [s].
