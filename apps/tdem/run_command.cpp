@@ -1,25 +1,29 @@
 // `tdem run [SCENARIO.toml] --out DIR [--force]`: load and validate a scenario, choose the
-// time step, run it for its duration and write the run folder (docs/INPUT.md).
+// time step, run its stages (run_stages with an io::RunObserver) and write the run folder
+// (docs/INPUT.md).
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "tdem/core/error.hpp"
-#include "tdem/io/energy_csv.hpp"
 #include "tdem/io/run_directory.hpp"
 #include "tdem/io/run_log.hpp"
+#include "tdem/io/run_observer.hpp"
 #include "tdem/io/run_summary.hpp"
-#include "tdem/io/snapshot_csv.hpp"
 #include "tdem/scenario/default_scenario.hpp"
 #include "tdem/scenario/scenario_builder.hpp"
 #include "tdem/scenario/scenario_loader.hpp"
+#include "tdem/scenario/scenario_stages.hpp"
 #include "tdem/scenario/scenario_writer.hpp"
 
 namespace tdem::app {
@@ -57,22 +61,16 @@ class StopSignalGuard {
   void (*m_term)(int);
 };
 
-/// energy.csv is rewritten with each progress line while it is smaller than this [bytes]
-constexpr std::size_t kEnergyRewriteLimit = 4u << 20;
-
-/// Steps between samples for an interval [s] (at least one).
-long every(double interval, double dt) {
-  return std::max(1L, static_cast<long>(std::llround(interval / dt)));
-}
-
 template <int D>
 void report_start(io::RunLog& log, const scenario::Scenario& sc,
                   const scenario::TimeStepChoice& step, const std::string& label) {
   const auto& cfg = sc.config;
   log.line(fmt::format("tdem {}: scenario {}", TDEM_VERSION, label));
-  log.line(fmt::format("  {}D, {} particles, {} walls, {} materials, duration {:.6g} s", D,
+  std::string length = cfg.stages_given ? fmt::format("{} stages", cfg.stages.size())
+                                        : fmt::format("duration {:.6g} s", cfg.simulation.duration);
+  log.line(fmt::format("  {}D, {} particles, {} walls, {} materials, {} probes, {}", D,
                        sc.particles.size(), cfg.walls.size(), cfg.materials.size(),
-                       cfg.simulation.duration));
+                       cfg.probes.size(), length));
   log.line(
       fmt::format("  time step dt = {:.4g} s ({})", step.dt,
                   step.explicit_dt ? "given in the scenario"
@@ -94,6 +92,114 @@ void report_start(io::RunLog& log, const scenario::Scenario& sc,
                     "contacts may be under-resolved",
                     std::min(step.dt_rayleigh, step.dt_hertz)));
   for (const auto& w : sc.warnings) log.line("  warning: " + w);
+}
+
+io::RunSchedule make_schedule(const scenario::ScenarioConfig& cfg) {
+  io::RunSchedule s;
+  s.snapshot_interval = cfg.output.snapshot_interval;
+  s.energy_interval = cfg.output.energy_interval;
+  s.probe_interval = cfg.output.probe_interval;
+  s.progress_interval = cfg.output.progress_interval;
+  s.terminal = isatty(STDERR_FILENO) != 0;
+  s.stage_count = static_cast<int>(cfg.stages.size());
+  for (const StageConfig& st : cfg.stages)  // the last fill stage's box measures the bed
+    if (st.kind == StageKind::fill && st.measure_box) s.measure_box = st.measure_box;
+  s.stop = [] { return g_stop_signal != 0; };
+  return s;
+}
+
+std::vector<io::ProbeSpec> probe_specs(const scenario::ScenarioConfig& cfg) {
+  std::vector<io::ProbeSpec> out;
+  for (const auto& p : cfg.probes) out.push_back({p.name, p.box, p.point, p.box_min, p.box_max});
+  return out;
+}
+
+/// The log fit of every probe: over the last relax stage that ran (t since it began,
+/// default window its last two decades), else over the whole run (t since it began; the
+/// scenario's fit_window applies only when the scenario has no relax stage).
+template <int D>
+std::vector<io::ProbeSummary> fit_probes(const io::ProbeRecorder& probes,
+                                         const io::RunObserver<D>& observer,
+                                         const scenario::ScenarioConfig& cfg, double end_time) {
+  const int stage = observer.last_relax_stage();
+  std::array<double, 2> window = stage >= 0
+                                     ? std::array<double, 2>{observer.last_relax_duration() / 100.0,
+                                                             observer.last_relax_duration()}
+                                     : std::array<double, 2>{0.0, end_time};
+  const bool relax_planned = scenario::last_relax_stage(cfg) != nullptr;
+  if (cfg.output.fit_window && (stage >= 0 || !relax_planned)) window = *cfg.output.fit_window;
+  return probes.analyse(stage, window[0], window[1]);
+}
+
+template <int D>
+void summarize_state(const Simulation<D>& sim, const io::RunObserver<D>& observer,
+                     const io::RunSchedule& schedule, io::RunSummary& summary) {
+  const EnergyLedger e = sim.ledger();
+  summary.steps = sim.step_count();
+  summary.time = sim.time();
+  summary.thermal_step_limit = sim.thermal_step_limit();
+  summary.thermal_substeps = sim.thermal_substeps();
+  summary.particle_contacts = sim.stats().particle_contacts;
+  summary.wall_contacts = sim.stats().wall_contacts;
+  summary.max_overlap_ratio = sim.stats().max_overlap_ratio;
+  summary.neighbor_builds = sim.neighbor_list().builds();
+  summary.ledger = e;
+  summary.initial_energy = sim.initial_energy();
+  summary.closure_error = e.total() - sim.initial_energy();
+  for (const auto& w : sim.walls) summary.walls.push_back({w.name, w.heat, w.work, w.contacts});
+  summary.solid_fraction = solid_fraction(sim, schedule.measure_box);
+  summary.coordination = io::coordination_number(sim);
+  std::vector<double> t;
+  io::effective_temperatures(sim.particles, t);
+  auto& ts = summary.temperature;
+  ts.peak = observer.peak_temperature();
+  ts.peak_time = observer.peak_time();
+  if (!t.empty()) {
+    ts.min = *std::min_element(t.begin(), t.end());
+    ts.max = *std::max_element(t.begin(), t.end());
+    double sum = 0.0;
+    for (double x : t) sum += x;
+    ts.mean = sum / static_cast<double>(t.size());
+  }
+  summary.wall_clock = observer.elapsed();
+}
+
+template <int D>
+void report_end(io::RunObserver<D>& observer, const io::RunSummary& summary,
+                const io::ProbeRecorder& probes, const std::string& folder) {
+  observer.say(fmt::format("{}: {} steps, t = {:.6g} s, wall clock {} ({:.3g} steps/s)",
+                           summary.status, summary.steps, summary.time,
+                           io::format_duration(summary.wall_clock),
+                           summary.steps / std::max(summary.wall_clock, 1e-9)));
+  observer.say(
+      fmt::format("  contacts: {} particle-particle, {} particle-wall; solid fraction {:.4f}, "
+                  "coordination {:.3f}",
+                  summary.particle_contacts, summary.wall_contacts, summary.solid_fraction,
+                  summary.coordination));
+  observer.say(fmt::format("  energy ledger closure error {:.4g} J (relative {:.3g} of {:.4g} J)",
+                           summary.closure_error, summary.relative_closure_error(),
+                           summary.energy_scale));
+  observer.say(fmt::format("  heat generated: friction {:.6g} J, damping {:.6g} J",
+                           summary.ledger.friction_heat, summary.ledger.damping_heat));
+  observer.say(fmt::format(
+      "  particle temperature: peak {:.6g} K at t = {:.6g} s; at the end mean {:.6g} K, "
+      "min {:.6g} K, max {:.6g} K",
+      summary.temperature.peak, summary.temperature.peak_time, summary.temperature.mean,
+      summary.temperature.min, summary.temperature.max));
+  for (const auto& w : summary.walls)
+    observer.say(fmt::format("  heat taken up by wall \"{}\": {:.6g} J", w.name, w.heat));
+  for (const auto& p : summary.probes)
+    observer.say(fmt::format(
+        "  probe \"{}\" ({} particles): rise {:.4g} K, fit dT = {:.4g} ln t {} {:.4g} K "
+        "(R^2 = {:.4f}, {} points, window [{:.4g}, {:.4g}] s{}), t_half = {:.4g} s",
+        p.name, p.members, p.final_rise, p.fit.slope, p.fit.intercept < 0.0 ? '-' : '+',
+        std::abs(p.fit.intercept), p.fit.r_squared, p.fit.points, p.fit_t0, p.fit_t1,
+        p.fit_stage.empty() ? " since the run began" : " of stage " + p.fit_stage, p.t_half));
+  observer.say(fmt::format(
+      "  outputs: {} snapshots, energy.csv ({} rows), {}summary.json, run.log, "
+      "scenario.resolved.toml in {}",
+      summary.snapshots.size(), observer.energy().rows(),
+      probes.size() > 0 ? fmt::format("probes.csv ({} rows), ", probes.rows()) : "", folder));
 }
 
 template <int D>
@@ -119,23 +225,16 @@ int run_scenario(const scenario::Scenario& sc, const RunOptions& opt, const std:
   log.line(fmt::format("  thermal: {}, explicit limit {:.4g} s, thermal step {:.4g} s",
                        sim.params.thermal ? "on" : "off", limit, thermal_dt));
 
-  const double duration = cfg.simulation.duration;
-  const long n_steps = std::max(1L, static_cast<long>(std::ceil(duration / step.dt - 1e-9)));
-  const double energy_interval =
-      cfg.output.energy_interval > 0.0 ? cfg.output.energy_interval : duration / 100.0;
-  const long energy_every = every(energy_interval, step.dt);
-  const long snapshot_every =
-      cfg.output.snapshot_interval > 0.0 ? every(cfg.output.snapshot_interval, step.dt) : 0;
-
   const io::RunDirectory dir = io::RunDirectory::create(opt.out, opt.force);
-  log.line(fmt::format("  {} steps; writing to {}", n_steps, dir.path().string()));
+  log.line(fmt::format("  writing to {}", dir.path().string()));
   dir.write_file("scenario.resolved.toml", scenario::resolved_scenario_toml(cfg));
 
   io::RunSummary summary;
   summary.scenario = label;
   summary.dimension = D;
   summary.particles = static_cast<long>(sim.particles.size());
-  summary.duration = duration;
+  summary.duration =
+      cfg.stages_given ? std::numeric_limits<double>::quiet_NaN() : cfg.simulation.duration;
   summary.dt = step.dt;
   summary.dt_limited_by = step.limited_by;
   summary.rayleigh_time = step.rayleigh_time;
@@ -143,96 +242,35 @@ int run_scenario(const scenario::Scenario& sc, const RunOptions& opt, const std:
   summary.impact_speed = cfg.simulation.impact_speed;
   const double initial_magnitude = io::ledger_magnitude(sim.ledger());
 
-  io::EnergyCsv energy;
-  long last_energy_step = -1;
-  auto sample_energy = [&] {
-    if (last_energy_step == sim.step_count()) return;
-    const EnergyLedger e = sim.ledger();
-    energy.add(sim.time(), e, sim.initial_energy());
-    last_energy_step = sim.step_count();
-    if (!std::isfinite(e.total()))
-      throw NumericalError(
-          fmt::format("the energy ledger is not finite at t = {:.6g} s (step "
-                      "{}): the state has blown up",
-                      sim.time(), sim.step_count()));
-  };
-  auto write_snapshot = [&] {
-    const std::string name = io::snapshot_name(static_cast<long>(summary.snapshots.size()));
-    dir.write_file(name, io::snapshot_csv<D>(sim));
-    summary.snapshots.push_back({name, sim.step_count(), sim.time()});
-    dir.write_file("energy.csv", energy.text());
-  };
-
-  sample_energy();
-  write_snapshot();
-  io::ProgressMeter progress(cfg.output.progress_interval, duration);
+  io::ProbeRecorder probes(probe_specs(cfg), D);
+  const io::RunSchedule schedule = make_schedule(cfg);
+  io::RunObserver<D> observer(dir, log, summary, probes, schedule);
   int code = kExitOk;
   {
     StopSignalGuard guard;
     try {
-      for (long k = 1; k <= n_steps; ++k) {
-        sim.step();
-        if (k % energy_every == 0) sample_energy();
-        if (snapshot_every > 0 && k % snapshot_every == 0 && k != n_steps) write_snapshot();
-        if (g_stop_signal) {
-          summary.status = "interrupted";
-          summary.message = fmt::format("stopped by signal {} at t = {:.6g} s",
-                                        static_cast<int>(g_stop_signal), sim.time());
-          code = kExitInterrupted;
-          break;
-        }
-        if (k % 16 == 0) {
-          if (const std::string line = progress.update(sim.time(), k); !line.empty()) {
-            log.line(line, std::cerr);
-            // keep energy.csv current while rewriting it is cheap
-            if (energy.text().size() < kEnergyRewriteLimit)
-              dir.write_file("energy.csv", energy.text());
-          }
-        }
+      observer.start(sim);
+      run_stages(cfg.stages, sim, observer);
+      if (g_stop_signal) {
+        summary.status = "interrupted";
+        summary.message = fmt::format("stopped by signal {} at t = {:.6g} s",
+                                      static_cast<int>(g_stop_signal), sim.time());
+        code = kExitInterrupted;
       }
-      sample_energy();
     } catch (const NumericalError& e) {
       summary.status = "numerical_error";
       summary.message = e.what();
       code = kExitNumerical;
+      observer.abort_stage(sim, "numerical error");
     }
   }
-  if (code != kExitOk) log.line("tdem: run stopped: " + summary.message, std::cerr);
-  write_snapshot();
+  observer.finish(sim);
+  if (code != kExitOk) observer.say("tdem: run stopped: " + summary.message, true);
 
-  const EnergyLedger e = sim.ledger();
-  summary.steps = sim.step_count();
-  summary.time = sim.time();
-  summary.thermal_step_limit = sim.thermal_step_limit();
-  summary.thermal_substeps = sim.thermal_substeps();
-  summary.particle_contacts = sim.stats().particle_contacts;
-  summary.wall_contacts = sim.stats().wall_contacts;
-  summary.max_overlap_ratio = sim.stats().max_overlap_ratio;
-  summary.neighbor_builds = sim.neighbor_list().builds();
-  summary.ledger = e;
-  summary.initial_energy = sim.initial_energy();
-  summary.closure_error = e.total() - sim.initial_energy();
-  summary.energy_scale = std::max(initial_magnitude, io::ledger_magnitude(e));
-  for (const auto& w : sim.walls) summary.walls.push_back({w.name, w.heat, w.work, w.contacts});
-  summary.wall_clock = progress.elapsed();
-
-  log.line(fmt::format("{}: {} steps, t = {:.6g} s, wall clock {} ({:.3g} steps/s)", summary.status,
-                       summary.steps, summary.time, io::format_duration(summary.wall_clock),
-                       summary.steps / std::max(summary.wall_clock, 1e-9)));
-  log.line(fmt::format("  contacts: {} particle-particle, {} particle-wall",
-                       summary.particle_contacts, summary.wall_contacts));
-  log.line(fmt::format("  energy ledger closure error {:.4g} J (relative {:.3g} of {:.4g} J)",
-                       summary.closure_error, summary.relative_closure_error(),
-                       summary.energy_scale));
-  log.line(fmt::format("  heat generated: friction {:.6g} J, damping {:.6g} J", e.friction_heat,
-                       e.damping_heat));
-  for (const auto& w : summary.walls)
-    log.line(fmt::format("  heat taken up by wall \"{}\": {:.6g} J", w.name, w.heat));
-  log.line(
-      fmt::format("  outputs: {} snapshots, energy.csv ({} rows), summary.json, run.log, "
-                  "scenario.resolved.toml in {}",
-                  summary.snapshots.size(), energy.rows(), dir.path().string()));
-  dir.write_file("energy.csv", energy.text());
+  summarize_state(sim, observer, schedule, summary);
+  summary.energy_scale = std::max(initial_magnitude, io::ledger_magnitude(summary.ledger));
+  if (probes.size() > 0) summary.probes = fit_probes(probes, observer, cfg, sim.time());
+  report_end(observer, summary, probes, dir.path().string());
   dir.write_file("summary.json", io::summary_json(summary));
   dir.write_file("run.log", log.text());
   return code;

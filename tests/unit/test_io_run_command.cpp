@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -24,6 +26,94 @@ int tdem_run(const ScratchDir& dir, const std::string& args) {
 std::string output(const ScratchDir& dir) {
   return tdem::test::read_text(dir.file("tdem.out"));
 }
+
+nlohmann::json read_summary(const std::string& out) {
+  return nlohmann::json::parse(tdem::test::read_text((fs::path(out) / "summary.json").string()));
+}
+
+/// fill -> impact -> relax in a 6 mm die: 30 disks, the upper ones start at 400 K.
+const char* kTinyStages2D = R"([simulation]
+dimension = 2
+impact_speed = 1.0
+seed = 3
+
+[thermal]
+interval = 5
+
+[[material]]
+name = "iron"
+youngs_modulus = 1e7
+restitution = 0.3
+friction = 0.5
+
+[[wall]]
+name = "floor"
+point = [0, 0]
+normal = [0, 1]
+material = "iron"
+
+[[wall]]
+name = "left"
+point = [0, 0]
+normal = [1, 0]
+material = "iron"
+
+[[wall]]
+name = "right"
+point = [0.006, 0]
+normal = [-1, 0]
+material = "iron"
+
+[[wall]]
+name = "punch"
+point = [0, 0.0125]
+normal = [0, -1]
+material = "iron"
+
+[[particles]]
+source = "random"
+material = "iron"
+box_min = [0, 0]
+box_max = [0.006, 0.012]
+count = 30
+radius = 0.0004
+
+[[region]]
+min = [0, 0.004]
+max = [0.006, 0.012]
+temperature = 400
+
+[[stage]]
+type = "fill"
+quiet_speed = 0.01
+check_interval = 0.001
+duration = 0.2
+
+[[stage]]
+type = "impact"
+name = "strike"
+hammer = "punch"
+hammer_mass = 0.005
+hammer_speed = 0.1
+quiet_speed = 0.01
+duration = 0.05
+
+[[stage]]
+type = "relax"
+duration = 100
+
+[[probe]]
+name = "low"
+point = [0.003, 0.0005]
+
+[[probe]]
+name = "band"
+box_min = [0, 0]
+box_max = [0.006, 0.002]
+
+[output]
+progress_interval = 0
+)";
 
 TEST(RunCommand, WritesTheRunFolderAndRefusesToOverwriteIt) {
   ScratchDir dir;
@@ -99,6 +189,89 @@ TEST(RunCommand, NumericalTroubleExitsWithThreeAndKeepsTheOutputs) {
   EXPECT_EQ(summary["status"], "numerical_error");
   EXPECT_TRUE(fs::exists(fs::path(out) / "energy.csv"));
   EXPECT_TRUE(fs::exists(fs::path(out) / "snapshot_000001.csv"));
+}
+
+TEST(RunCommand, StagedRunWritesProbesAndStageSummaries) {
+  ScratchDir dir;
+  const std::string scenario = dir.write("stages.toml", kTinyStages2D);
+  const std::string out = dir.file("run");
+  ASSERT_EQ(tdem_run(dir, "run \"" + scenario + "\" --out \"" + out + "\""), 0) << output(dir);
+  EXPECT_NE(output(dir).find("stage 3/3 relax (relax) begins"), std::string::npos) << output(dir);
+
+  const std::string probes = tdem::test::read_text((fs::path(out) / "probes.csv").string());
+  ASSERT_EQ(probes.substr(0, probes.find('\n')), "stage,time,low,band");
+  for (const char* stage : {"\nfill,0,", "\nstrike,", "\nrelax,"})
+    EXPECT_NE(probes.find(stage), std::string::npos) << stage;
+  long relax_rows = 0;
+  for (std::size_t pos = probes.find('\n'); pos != std::string::npos;
+       pos = probes.find('\n', pos + 1)) {
+    const std::size_t end = probes.find('\n', pos + 1);
+    if (end == std::string::npos) break;
+    const std::string row = probes.substr(pos + 1, end - pos - 1);
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), 3) << row;
+    relax_rows += row.starts_with("relax,");
+  }
+  EXPECT_GT(relax_rows, 20);  // 10 samples per decade from the first sample to 100 s
+
+  const auto s = read_summary(out);
+  EXPECT_EQ(s["status"], "completed");
+  ASSERT_EQ(s["stages"].size(), 3u);
+  const char* names[] = {"fill", "strike", "relax"};
+  const char* kinds[] = {"fill", "impact", "relax"};
+  for (int k = 0; k < 3; ++k) {
+    const auto& st = s["stages"][k];
+    EXPECT_EQ(st["name"], names[k]);
+    EXPECT_EQ(st["kind"], kinds[k]);
+    for (const char* key : {"start_time", "end_time", "steps", "solver_iterations", "end_reason",
+                            "friction_heat", "damping_heat", "hammer_peak_force", "closure_error",
+                            "reequilibrations", "solid_fraction", "coordination"})
+      EXPECT_TRUE(st.contains(key)) << key;
+  }
+  EXPECT_EQ(s["stages"][0]["end_reason"], "quiet");
+  EXPECT_GT(s["stages"][1]["hammer_peak_force"].get<double>(), 0.0);
+  EXPECT_GT(s["stages"][2]["solver_iterations"].get<long>(), 0);
+  EXPECT_EQ(s["stages"][2]["end_reason"], "duration");
+  EXPECT_DOUBLE_EQ(s["stages"][2]["start_time"].get<double>(),
+                   s["stages"][1]["end_time"].get<double>());
+  EXPECT_GT(s["solid_fraction"].get<double>(), 0.3);
+  EXPECT_LT(s["solid_fraction"].get<double>(), 1.0);
+  EXPECT_GT(s["coordination"].get<double>(), 1.0);
+  EXPECT_GT(s["heat_generated"]["total"].get<double>(), 0.0);
+  EXPECT_GE(s["temperature"]["peak"].get<double>(), s["temperature"]["max"].get<double>());
+  EXPECT_NEAR(s["temperature"]["mean"].get<double>(), 366.7, 1.0);
+  ASSERT_EQ(s["probes"].size(), 2u);
+  for (const auto& p : s["probes"]) {
+    EXPECT_EQ(p["position"].size(), 2u);
+    EXPECT_GT(p["members"].get<long>(), 0);
+    EXPECT_EQ(p["fit_stage"], "relax");
+    for (const char* key : {"A", "B", "R2", "t_half_s"}) EXPECT_TRUE(p[key].is_number()) << key;
+    EXPECT_GT(p["n"].get<long>(), 2);
+    EXPECT_GT(p["final_rise"].get<double>(), 1.0);  // the hot upper part warms the bottom
+  }
+  EXPECT_EQ(s["probes"][0]["kind"], "point");
+  EXPECT_EQ(s["probes"][1]["kind"], "box");
+  const std::string resolved =
+      tdem::test::read_text((fs::path(out) / "scenario.resolved.toml").string());
+  EXPECT_NE(resolved.find("name = \"strike\""), std::string::npos);
+}
+
+TEST(RunCommand, DefaultScenarioRunsFillImpactRelax) {
+  ScratchDir dir;
+  const std::string out = dir.file("default");
+  ASSERT_EQ(tdem_run(dir, "run --out \"" + out + "\" --force"), 0) << output(dir);
+  const auto s = read_summary(out);
+  EXPECT_EQ(s["status"], "completed");
+  ASSERT_EQ(s["stages"].size(), 4u);
+  EXPECT_EQ(s["stages"][0]["end_reason"], "quiet");
+  EXPECT_EQ(s["stages"].back()["kind"], "relax");
+  EXPECT_LT(std::abs(s["relative_closure_error"].get<double>()), 1e-3);
+  ASSERT_EQ(s["probes"].size(), 3u);
+  EXPECT_EQ(s["probes"][0]["name"], "bottom");
+  // heat from the blow crosses the compact: the bottom probe warms, on a log law
+  EXPECT_GT(s["probes"][0]["final_rise"].get<double>(), 0.0);
+  EXPECT_GT(s["probes"][0]["R2"].get<double>(), 0.8);
+  EXPECT_GT(s["probes"][0]["t_half_s"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(fs::path(out) / "probes.csv"));
 }
 
 }  // namespace

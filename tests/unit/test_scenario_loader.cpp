@@ -23,10 +23,15 @@ std::string example(const std::string& name) {
 
 TEST(ScenarioLoader, AcceptsTheEmbeddedDefault) {
   const Scenario s = load_scenario_text(default_scenario_toml(), "<default>", ".");
-  EXPECT_EQ(s.config.dimension(), 3);
-  EXPECT_EQ(s.particles.size(), 500u);
-  EXPECT_EQ(s.config.walls.size(), 5u);
+  EXPECT_EQ(s.config.dimension(), 2);
+  EXPECT_EQ(s.particles.size(), 300u);
+  EXPECT_EQ(s.config.walls.size(), 4u);
   EXPECT_TRUE(s.config.thermal.enabled);
+  ASSERT_TRUE(s.config.stages_given);
+  ASSERT_EQ(s.config.stages.size(), 4u);
+  EXPECT_EQ(s.config.stages.front().kind, tdem::StageKind::fill);
+  EXPECT_EQ(s.config.stages.back().kind, tdem::StageKind::relax);
+  EXPECT_EQ(s.config.probes.size(), 3u);
 }
 
 TEST(ScenarioLoader, AcceptsEveryExample) {

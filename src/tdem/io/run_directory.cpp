@@ -12,8 +12,9 @@ namespace tdem::io {
 namespace fs = std::filesystem;
 
 bool is_run_output_name(const std::string& f) {
-  if (f == "energy.csv" || f == "run.log" || f == "summary.json" || f == "scenario.resolved.toml")
-    return true;
+  for (const char* name :
+       {"energy.csv", "probes.csv", "run.log", "summary.json", "scenario.resolved.toml"})
+    if (f == name) return true;
   if (f.starts_with("snapshot_") && f.ends_with(".csv")) return true;
   return f.starts_with(".") && f.ends_with(".tmp");
 }

@@ -15,8 +15,8 @@ class RunDirectory {
   static void check(const std::string& dir, bool force);
 
   /// Creates the folder (with parents). With force, removes the files an earlier run of
-  /// tdem wrote there (snapshots, energy.csv, run.log, summary.json, scenario.resolved.toml,
-  /// leftover .*.tmp) and leaves anything else alone.
+  /// tdem wrote there (snapshots, energy.csv, probes.csv, run.log, summary.json,
+  /// scenario.resolved.toml, leftover .*.tmp) and leaves anything else alone.
   static RunDirectory create(const std::string& dir, bool force);
 
   const std::filesystem::path& path() const { return m_path; }

@@ -34,26 +34,66 @@ double now() {
 }
 }  // namespace
 
-ProgressMeter::ProgressMeter(double interval, double duration)
-    : m_interval(interval), m_duration(duration), m_start(now()), m_last(m_start) {}
+ProgressMeter::ProgressMeter(RunLog& log, std::ostream& to, double interval, bool terminal)
+    : m_log(log),
+      m_to(to),
+      m_interval(interval),
+      m_terminal(terminal),
+      m_start(now()),
+      m_stage_start(m_start),
+      m_last(m_start) {}
 
 double ProgressMeter::elapsed() const {
   return now() - m_start;
 }
 
-std::string ProgressMeter::update(double sim_time, long steps) {
-  if (m_interval <= 0.0) return {};
-  const double t = now();
-  if (t - m_last < m_interval) return {};
-  const double rate = static_cast<double>(steps - m_last_steps) / (t - m_last);
-  m_last = t;
+double ProgressMeter::stage_elapsed() const {
+  return now() - m_stage_start;
+}
+
+void ProgressMeter::begin_stage(std::string label, double duration, long steps) {
+  m_label = std::move(label);
+  m_duration = duration;
+  m_stage_start = m_last = now();
   m_last_steps = steps;
-  const double done = m_duration > 0.0 ? sim_time / m_duration : 1.0;
-  const double eta = done > 0.0 ? (t - m_start) * (1.0 - done) / done : -1.0;
-  return fmt::format(
-      "progress: t = {:.6g} s of {:.6g} s ({:.1f}%), {} steps, {:.3g} steps/s, "
-      "ETA {}",
-      sim_time, m_duration, 100.0 * done, steps, rate, format_duration(eta));
+}
+
+bool ProgressMeter::due() const {
+  return m_interval > 0.0 && now() - m_last >= m_interval;
+}
+
+void ProgressMeter::report(double time, double stage_time, long steps, double done,
+                           const std::string& extra) {
+  const double t = now();
+  std::string line =
+      fmt::format("progress [{}]: t = {:.6g} s, stage {:.4g} s", m_label, time, stage_time);
+  if (m_duration > 0.0) line += fmt::format(" of {:.4g} s", m_duration);
+  if (done >= 0.0) line += fmt::format(" ({:.1f}%)", 100.0 * done);
+  if (steps >= 0) {
+    line += fmt::format(", {} steps", steps);
+    if (m_last_steps >= 0 && t > m_last)
+      line +=
+          fmt::format(", {:.3g} steps/s", static_cast<double>(steps - m_last_steps) / (t - m_last));
+    m_last_steps = steps;
+  }
+  if (done > 0.0 && done < 1.0)
+    line += ", ETA " + format_duration((t - m_stage_start) * (1.0 - done) / done);
+  if (!extra.empty()) line += ", " + extra;
+  m_last = t;
+  if (!m_terminal) {
+    m_log.line(line, m_to);
+    return;
+  }
+  const std::size_t width = line.size();
+  if (width < m_width) line.append(m_width - width, ' ');
+  m_width = width;
+  m_to << '\r' << line << std::flush;
+}
+
+void ProgressMeter::clear() {
+  if (!m_terminal || m_width == 0) return;
+  m_to << '\r' << std::string(m_width, ' ') << '\r' << std::flush;
+  m_width = 0;
 }
 
 }  // namespace tdem::io

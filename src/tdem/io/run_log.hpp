@@ -1,6 +1,7 @@
 #pragma once
 // run.log: every line the run printed (start-up report, warnings, progress, results),
 // kept in memory and written to the run folder with the other outputs.
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 
@@ -24,19 +25,36 @@ class RunLog {
 /// Human-readable elapsed time: "850 ms", "12.3 s", "4 min 05 s", "2 h 03 min".
 std::string format_duration(double seconds);
 
-/// Progress lines at a wall-clock interval: simulated time, steps/s and ETA.
+/// Progress reports at a wall-clock interval. On a terminal one line is rewritten in place
+/// (\r) and not kept in the log; otherwise each report is a plain line, kept in the log.
 class ProgressMeter {
  public:
-  /// interval [s wall clock], 0 = never; duration: simulated time of the whole run [s]
-  ProgressMeter(double interval, double duration);
-  /// A line when one is due (else empty): call after each step or batch of steps.
-  std::string update(double sim_time, long steps);
-  double elapsed() const;  ///< wall clock since construction [s]
+  /// interval [s wall clock], 0 = never; to: where reports go (stderr)
+  ProgressMeter(RunLog& log, std::ostream& to, double interval, bool terminal);
+  /// A new stage: its label ("2/3 impact"), where it has one its duration [s] (0 = ends on
+  /// a condition: no ETA), and the run's step count so far (< 0: not counted).
+  void begin_stage(std::string label, double duration, long steps);
+  /// True when a report is due (reads the clock).
+  bool due() const;
+  /// Reports: simulated time [s], time since the stage began [s], mechanical steps of the
+  /// run (< 0: not counted, e.g. relaxation), the fraction of the stage done (< 0: unknown)
+  /// and extra text.
+  void report(double time, double stage_time, long steps, double done, const std::string& extra);
+  /// Erases the updating terminal line (call before printing anything else).
+  void clear();
+  double elapsed() const;        ///< wall clock since construction [s]
+  double stage_elapsed() const;  ///< wall clock since the stage began [s]
 
  private:
-  double m_interval, m_duration;
-  double m_start, m_last;
-  long m_last_steps = 0;
+  RunLog& m_log;
+  std::ostream& m_to;
+  double m_interval;
+  bool m_terminal;
+  std::string m_label;
+  double m_duration = 0.0;
+  double m_start, m_stage_start, m_last;
+  long m_last_steps = -1;
+  std::size_t m_width = 0;  // length of the line on the terminal
 };
 
 }  // namespace tdem::io

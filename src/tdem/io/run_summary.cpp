@@ -16,10 +16,64 @@ double ledger_magnitude(const EnergyLedger& e) {
   return s;
 }
 
+const char* stage_kind_name(StageKind kind) {
+  switch (kind) {
+    case StageKind::fill:
+      return "fill";
+    case StageKind::impact:
+      return "impact";
+    case StageKind::relax:
+      return "relax";
+    case StageKind::run:
+      return "run";
+  }
+  return "run";
+}
+
 namespace {
+
 nlohmann::ordered_json number(double x) {
   return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
 }
+
+nlohmann::ordered_json stage_json(const StageSummary& st) {
+  const StageResult& r = st.result;
+  return {{"name", r.name},
+          {"kind", stage_kind_name(r.kind)},
+          {"start_time", number(r.start_time)},
+          {"end_time", number(r.end_time)},
+          {"steps", r.steps},
+          {"solver_iterations", r.solver_iterations},
+          {"end_reason", r.end_reason},
+          {"friction_heat", number(r.friction_heat)},
+          {"damping_heat", number(r.damping_heat)},
+          {"hammer_peak_force", number(r.hammer_peak_force)},
+          {"closure_error", number(r.closure_error)},
+          {"reequilibrations", r.reequilibrations},
+          {"solid_fraction", number(st.solid_fraction)},
+          {"coordination", number(st.coordination)},
+          {"peak_overlap_ratio", number(st.peak_overlap_ratio)},
+          {"wall_clock", number(st.wall_clock)}};
+}
+
+nlohmann::ordered_json probe_json(const ProbeSummary& p) {
+  nlohmann::ordered_json position = nlohmann::ordered_json::array();
+  for (double x : p.position) position.push_back(number(x));
+  return {{"name", p.name},
+          {"kind", p.kind},
+          {"position", position},
+          {"members", p.members},
+          {"fit_stage", p.fit_stage},
+          {"fit_window", {number(p.fit_t0), number(p.fit_t1)}},
+          {"A", number(p.fit.slope)},
+          {"B", number(p.fit.intercept)},
+          {"R2", number(p.fit.r_squared)},
+          {"n", p.fit.points},
+          {"t_half_s", number(p.t_half)},
+          {"initial_temperature", number(p.initial_temperature)},
+          {"final_rise", number(p.final_rise)}};
+}
+
 }  // namespace
 
 std::string summary_json(const RunSummary& s) {
@@ -53,7 +107,15 @@ std::string summary_json(const RunSummary& s) {
   j["energy_scale"] = number(s.energy_scale);
   j["relative_closure_error"] = number(s.relative_closure_error());
   j["heat_generated"] = {{"friction", number(s.ledger.friction_heat)},
-                         {"damping", number(s.ledger.damping_heat)}};
+                         {"damping", number(s.ledger.damping_heat)},
+                         {"total", number(s.ledger.friction_heat + s.ledger.damping_heat)}};
+  j["solid_fraction"] = number(s.solid_fraction);
+  j["coordination"] = number(s.coordination);
+  j["temperature"] = {{"peak", number(s.temperature.peak)},
+                      {"peak_time", number(s.temperature.peak_time)},
+                      {"mean", number(s.temperature.mean)},
+                      {"min", number(s.temperature.min)},
+                      {"max", number(s.temperature.max)}};
   nlohmann::ordered_json walls = nlohmann::ordered_json::array();
   for (const auto& w : s.walls)
     walls.push_back({{"name", w.name},
@@ -61,6 +123,12 @@ std::string summary_json(const RunSummary& s) {
                      {"work", number(w.work)},
                      {"contacts", w.contacts}});
   j["walls"] = walls;
+  nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+  for (const auto& st : s.stages) stages.push_back(stage_json(st));
+  j["stages"] = stages;
+  nlohmann::ordered_json probes = nlohmann::ordered_json::array();
+  for (const auto& p : s.probes) probes.push_back(probe_json(p));
+  j["probes"] = probes;
   nlohmann::ordered_json snaps = nlohmann::ordered_json::array();
   for (const auto& r : s.snapshots)
     snaps.push_back({{"file", r.file}, {"step", r.step}, {"time", number(r.time)}});

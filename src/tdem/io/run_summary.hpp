@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "tdem/sim/energy_ledger.hpp"
+#include "tdem/sim/log_fit.hpp"
+#include "tdem/sim/stage_runner.hpp"
 
 namespace tdem::io {
 
@@ -20,6 +22,39 @@ struct SnapshotRecord {
   double time = 0.0;  ///< [s]
 };
 
+/// "fill", "impact", "relax" or "run".
+const char* stage_kind_name(StageKind kind);
+
+/// One stage as it ran, with the state at its end.
+struct StageSummary {
+  StageResult result;
+  double solid_fraction = 0.0;      ///< at the end [-]
+  double coordination = 0.0;        ///< 2 particle contacts / free particles at the end [-]
+  double peak_overlap_ratio = 0.0;  ///< largest max delta / R_min over the stage's steps [-]
+  double wall_clock = 0.0;          ///< [s]
+};
+
+/// One probe and its log-law fit dT = A ln t + B (MODEL.md §6).
+struct ProbeSummary {
+  std::string name;
+  std::string kind;                   ///< "point" or "box"
+  std::vector<double> position;       ///< the point or the box centre [m]
+  long members = 0;                   ///< particles averaged in the fitted stage
+  std::string fit_stage;              ///< the relax stage fitted; empty: the whole run
+  double fit_t0 = 0.0, fit_t1 = 0.0;  ///< window, in the fitted series' time [s]
+  LogFit fit;                         ///< A [K], B [K], R^2, points
+  double t_half = 0.0;                ///< time to half the final rise [s] (NaN: no rise)
+  double initial_temperature = 0.0;   ///< at the start of the fitted series [K]
+  double final_rise = 0.0;            ///< rise at its end [K]
+};
+
+/// Particle temperatures [K].
+struct TemperatureSummary {
+  double peak = 0.0;                        ///< highest particle temperature seen at any sample
+  double peak_time = 0.0;                   ///< when [s]
+  double mean = 0.0, min = 0.0, max = 0.0;  ///< at the end
+};
+
 struct RunSummary {
   std::string status = "completed";  ///< "completed", "numerical_error" or "interrupted"
   std::string message;               ///< why it stopped early (empty when completed)
@@ -28,7 +63,7 @@ struct RunSummary {
   long particles = 0;
   long steps = 0;
   double time = 0.0;                ///< simulated [s]
-  double duration = 0.0;            ///< requested [s]
+  double duration = 0.0;            ///< requested [s] (NaN with [[stage]] blocks)
   double dt = 0.0;                  ///< [s]
   std::string dt_limited_by;        ///< "explicit", "rayleigh" or "hertz"
   double rayleigh_time = 0.0;       ///< [s]
@@ -45,6 +80,11 @@ struct RunSummary {
   double closure_error = 0.0;   ///< [J]
   double energy_scale = 0.0;    ///< what the relative error is measured against [J]
   std::vector<WallSummary> walls;
+  std::vector<StageSummary> stages;
+  double solid_fraction = 0.0;  ///< at the end [-]
+  double coordination = 0.0;    ///< mean coordination number at the end [-]
+  TemperatureSummary temperature;
+  std::vector<ProbeSummary> probes;
   std::vector<SnapshotRecord> snapshots;
   double wall_clock = 0.0;  ///< [s]
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tdem/sim/sim_params.hpp"
+#include "tdem/sim/stage_config.hpp"
 #include "tdem/state/material.hpp"
 #include "tdem/wall/wall.hpp"
 
@@ -18,7 +19,7 @@ using Vec3d = std::array<double, 3>;
 
 struct SimulationConfig {
   int dimension = 3;          ///< 2 or 3
-  double duration = 0.0;      ///< simulated time [s], > 0
+  double duration = 0.0;      ///< simulated time [s], > 0; 0 when [[stage]] blocks are given
   std::optional<double> dt;   ///< explicit time step [s]; unset = automatic
   double dt_safety = 0.2;     ///< fraction of the Rayleigh time [-]
   double impact_speed = 1.0;  ///< speed the step must resolve a Hertz collision at [m/s]
@@ -107,10 +108,29 @@ struct RegionConfig {
   int line = 0;
 };
 
+/// A [[probe]]: a point, or a box whose particle centres it averages (MODEL.md §6).
+struct ProbeConfig {
+  std::string name;
+  bool box = false;
+  Vec3d point{};               ///< point probe [m]
+  Vec3d box_min{}, box_max{};  ///< box probe [m]
+  int line = 0;
+  /// The point, or the box centre [m].
+  Vec3d position() const {
+    if (!box) return point;
+    return {0.5 * (box_min[0] + box_max[0]), 0.5 * (box_min[1] + box_max[1]),
+            0.5 * (box_min[2] + box_max[2])};
+  }
+};
+
 struct OutputConfig {
-  double snapshot_interval = 0.0;  ///< [s]; 0 = first and last only
-  double energy_interval = 0.0;    ///< [s]; 0 = duration / 100
+  double snapshot_interval = 0.0;  ///< [s]; 0 = first, stage ends and last only
+  double energy_interval = 0.0;    ///< [s]; 0 = automatic per stage (docs/INPUT.md)
   double progress_interval = 2.0;  ///< wall-clock [s]; 0 = no progress lines
+  double probe_interval = 0.0;     ///< coupled-stage probe sampling [s]; 0 = automatic
+  /// relaxation-stage window of the log fit [s since the stage began]; unset = last two
+  /// decades of the last relax stage
+  std::optional<std::array<double, 2>> fit_window;
 };
 
 struct ScenarioConfig {
@@ -124,6 +144,11 @@ struct ScenarioConfig {
   std::vector<WallConfig> walls;
   std::vector<ParticleBlockConfig> particle_blocks;
   std::vector<RegionConfig> regions;
+  /// The stages to run, in order. Without [[stage]] blocks: one "run" stage of
+  /// simulation.duration (stages_given = false).
+  std::vector<StageConfig> stages;
+  bool stages_given = false;
+  std::vector<ProbeConfig> probes;
   OutputConfig output;
 
   int dimension() const { return simulation.dimension; }

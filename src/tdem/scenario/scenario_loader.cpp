@@ -11,6 +11,7 @@
 #include "tdem/scenario/particle_sources.hpp"
 #include "tdem/scenario/scenario_checks.hpp"
 #include "tdem/scenario/scenario_sections.hpp"
+#include "tdem/scenario/scenario_stages.hpp"
 #include "tdem/scenario/toml_reader.hpp"
 
 namespace tdem::scenario {
@@ -44,10 +45,14 @@ namespace {
 
 constexpr long kMaxLong = 9'000'000'000'000'000'000L;
 
-void read_simulation(TableReader& r, SimulationConfig& s) {
+void read_simulation(TableReader& r, SimulationConfig& s, bool has_stages) {
   s.dimension = static_cast<int>(r.integer("dimension", 3, 2, 3));
   const int dim = s.dimension;
-  s.duration = r.required_number("duration", Range::positive("duration"));
+  if (has_stages && r.has("duration"))
+    r.fail("duration",
+           "is not used when the scenario has [[stage]] blocks: each stage sets its own "
+           "duration (remove this key)");
+  if (!has_stages) s.duration = r.required_number("duration", Range::positive("duration"));
   s.dt = r.optional_number("dt", Range::positive("dt"));
   s.dt_safety = r.number("dt_safety", 0.2, Range::left_open(0.0, 1.0, "dt_safety"));
   s.impact_speed = r.number("impact_speed", 1.0, Range::positive("impact_speed"));
@@ -69,7 +74,7 @@ void read_simulation(TableReader& r, SimulationConfig& s) {
   s.damping_model = damping == "liggghts" ? DampingModel::liggghts : DampingModel::calibrated;
   s.rolling_resistance = r.boolean("rolling_resistance", false);
   s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, kMaxLong));
-  if (s.dt && s.duration / *s.dt > 1e12)
+  if (s.dt && s.duration > 0.0 && s.duration / *s.dt > 1e12)
     r.fail("dt", fmt::format("{} s would take {:.3g} steps for duration = {} s; expected at "
                              "most 1e12 steps",
                              *s.dt, s.duration / *s.dt, s.duration));
@@ -188,21 +193,36 @@ WallConfig read_wall(TableReader& r, const ScenarioConfig& cfg, int index) {
   return w;
 }
 
-void read_output(TableReader& r, const SimulationConfig& sim, OutputConfig& o) {
+/// Fails when an interval would make more than `most` outputs over `span` [s] (0 = unknown).
+void check_count(TableReader& r, const char* key, double interval, double span, double most,
+                 const char* what) {
+  if (interval > 0.0 && span > 0.0 && span / interval > most)
+    r.fail(key, fmt::format("{} s would write {:.3g} {} over {} s of coupled simulation; "
+                            "expected {} >= {} s",
+                            interval, span / interval, what, span, key, span / most));
+}
+
+void read_output(TableReader& r, const ScenarioConfig& cfg, OutputConfig& o) {
   o.snapshot_interval = r.number("snapshot_interval", 0.0, Range::non_negative("interval"));
   o.energy_interval = r.number("energy_interval", 0.0, Range::non_negative("interval"));
   o.progress_interval = r.number("progress_interval", 2.0, Range::non_negative("interval"));
-  if (o.snapshot_interval > 0.0 && sim.duration / o.snapshot_interval > 1e5)
-    r.fail(
-        "snapshot_interval",
-        fmt::format("{} s would write {:.3g} snapshots; expected snapshot_interval >= "
-                    "duration / 1e5 = {} s",
-                    o.snapshot_interval, sim.duration / o.snapshot_interval, sim.duration / 1e5));
-  if (o.energy_interval > 0.0 && sim.duration / o.energy_interval > 1e6)
-    r.fail("energy_interval",
-           fmt::format("{} s would write {:.3g} rows; expected energy_interval >= duration / "
-                       "1e6 = {} s",
-                       o.energy_interval, sim.duration / o.energy_interval, sim.duration / 1e6));
+  o.probe_interval = r.number("probe_interval", 0.0, Range::non_negative("interval"));
+  const double span = coupled_time(cfg);
+  check_count(r, "snapshot_interval", o.snapshot_interval, span, 1e5, "snapshots");
+  check_count(r, "energy_interval", o.energy_interval, span, 1e6, "rows");
+  check_count(r, "probe_interval", o.probe_interval, span, 1e6, "rows");
+  if (r.has("fit_window")) {
+    const auto w = r.number_list("fit_window", Range::non_negative("t"));
+    if (w.size() != 2) r.fail("fit_window", "expected two times [t0, t1] [s]");
+    if (!(w[1] > w[0]))
+      r.fail("fit_window", fmt::format("expected t0 < t1, got [{}, {}]", w[0], w[1]));
+    if (const StageConfig* relax = last_relax_stage(cfg); relax && w[0] >= relax->duration)
+      r.fail("fit_window",
+             fmt::format("starts at {} s, but the last relax stage (\"{}\", line {}) lasts "
+                         "{} s; the window is in seconds since that stage began",
+                         w[0], relax->name, relax->line, relax->duration));
+    o.fit_window = std::array<double, 2>{w[0], w[1]};
+  }
 }
 
 void check_text(std::string_view text, const std::string& name) {
@@ -243,7 +263,8 @@ Scenario load_scenario_text(std::string_view text, const std::string& name,
     throw InputError(name, 1, "simulation",
                      "missing section [simulation] (needs at least duration)");
   TableReader sim_reader(*sim, name, "simulation");
-  read_simulation(sim_reader, cfg.simulation);
+  const toml::node* stage_node = root.get("stage");
+  read_simulation(sim_reader, cfg.simulation, stage_node && stage_node->is_array());
   sim_reader.finish();
 
   if (const toml::table* th = top.table("thermal")) {
@@ -286,9 +307,21 @@ Scenario load_scenario_text(std::string_view text, const std::string& name,
     cfg.regions.push_back(read_region(r, cfg));
     r.finish();
   }
+  for (const toml::table* t : top.table_array("stage")) {
+    TableReader r(*t, name, "stage");
+    cfg.stages.push_back(read_stage(r, cfg));
+    r.finish();
+  }
+  cfg.stages_given = !cfg.stages.empty();
+  if (!cfg.stages_given) cfg.stages.push_back(implicit_run_stage(cfg.simulation.duration));
+  for (const toml::table* t : top.table_array("probe")) {
+    TableReader r(*t, name, "probe");
+    cfg.probes.push_back(read_probe(r, cfg));
+    r.finish();
+  }
   if (const toml::table* out = top.table("output")) {
     TableReader r(*out, name, "output");
-    read_output(r, cfg.simulation, cfg.output);
+    read_output(r, cfg, cfg.output);
     r.finish();
   }
   top.finish();

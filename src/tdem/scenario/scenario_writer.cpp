@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "tdem/scenario/scenario_stages.hpp"
+
 namespace tdem::scenario {
 
 namespace {
@@ -135,6 +137,66 @@ void write_block(Writer& w, const ParticleBlockConfig& b, int dim) {
   }
 }
 
+void write_stage(Writer& w, const StageConfig& s, int dim) {
+  w.header("[[stage]]");
+  w.line("type", quote(stage_type_name(s.kind)));
+  w.line("name", quote(s.name));
+  w.line("duration", num(s.duration));
+  if (s.kind != StageKind::relax) w.line("check_interval", num(s.check_interval));
+  if (s.kind == StageKind::fill || s.kind == StageKind::impact) {
+    if (s.kinetic_energy_per_particle)
+      w.line("kinetic_energy_per_particle", num(*s.kinetic_energy_per_particle));
+    else
+      w.line("quiet_speed", num(s.quiet_speed));
+  }
+  switch (s.kind) {
+    case StageKind::fill:
+      w.line("mode", quote(s.fill_mode == FillMode::grow ? "grow" : "settle"));
+      if (s.fill_mode == FillMode::grow) {
+        w.line("target_solid_fraction", num(s.target_solid_fraction));
+        w.line("growth_rate", num(s.growth_rate));
+      }
+      if (s.measure_box) {
+        std::vector<double> box;
+        for (int d = 0; d < dim; ++d) box.push_back((*s.measure_box)[d]);
+        for (int d = 0; d < dim; ++d) box.push_back((*s.measure_box)[3 + d]);
+        w.line("measure_box", num_list(box));
+      }
+      break;
+    case StageKind::impact:
+      w.line("hammer", quote(s.hammer));
+      w.line("hammer_mass", num(s.hammer_mass));
+      w.line("hammer_speed", num(s.hammer_speed));
+      w.line("hammer_gap", num(s.hammer_gap));
+      break;
+    case StageKind::relax:
+      w.line("solver", quote(s.solver == RelaxSolver::implicit ? "implicit" : "explicit"));
+      if (s.solver == RelaxSolver::implicit) {
+        w.line("first_step", num(s.first_step));
+        w.line("step_growth", num(s.step_growth));
+        w.line("max_step", num(s.max_step));
+      }
+      w.line("samples_per_decade", num(s.samples_per_decade));
+      w.line("first_sample", num(s.first_sample));
+      w.line("reequilibrate_threshold", num(s.reequilibrate_threshold));
+      w.line("reequilibrate_steps", fmt::format("{}", s.reequilibrate_steps));
+      break;
+    case StageKind::run:
+      break;
+  }
+}
+
+void write_probe(Writer& w, const ProbeConfig& p, int dim) {
+  w.header("[[probe]]");
+  w.line("name", quote(p.name));
+  if (p.box) {
+    w.line("box_min", vec(p.box_min, dim));
+    w.line("box_max", vec(p.box_max, dim));
+  } else {
+    w.line("point", vec(p.point, dim));
+  }
+}
+
 }  // namespace
 
 std::string resolved_scenario_toml(const ScenarioConfig& cfg) {
@@ -144,7 +206,7 @@ std::string resolved_scenario_toml(const ScenarioConfig& cfg) {
   const SimulationConfig& s = cfg.simulation;
   w.header("[simulation]");
   w.line("dimension", fmt::format("{}", dim));
-  w.line("duration", num(s.duration));
+  if (!cfg.stages_given) w.line("duration", num(s.duration));
   if (s.dt) w.line("dt", num(*s.dt));
   w.line("dt_safety", num(s.dt_safety));
   w.line("impact_speed", num(s.impact_speed));
@@ -218,10 +280,16 @@ std::string resolved_scenario_toml(const ScenarioConfig& cfg) {
     if (g.fixed) w.line("fixed", boolean(*g.fixed));
     if (g.fixed_temperature) w.line("fixed_temperature", boolean(*g.fixed_temperature));
   }
+  if (cfg.stages_given)
+    for (const StageConfig& st : cfg.stages) write_stage(w, st, dim);
+  for (const ProbeConfig& p : cfg.probes) write_probe(w, p, dim);
   w.header("[output]");
   w.line("snapshot_interval", num(cfg.output.snapshot_interval));
   w.line("energy_interval", num(cfg.output.energy_interval));
   w.line("progress_interval", num(cfg.output.progress_interval));
+  w.line("probe_interval", num(cfg.output.probe_interval));
+  if (cfg.output.fit_window)
+    w.line("fit_window", num_list({(*cfg.output.fit_window)[0], (*cfg.output.fit_window)[1]}));
   return w.text;
 }
 
