@@ -2,6 +2,7 @@
 // The Hertz–Mindlin contact law with viscous damping, rolling resistance, conduction and
 // frictional heat (MODEL.md §3–4), evaluated once per contact for forces and heat alike.
 // Particle–particle and particle–wall contacts share it (a wall has R = m = infinity).
+#include <algorithm>
 #include <cmath>
 
 #include "tdem/contact/contact_history.hpp"
@@ -28,6 +29,9 @@ struct ContactInput {
   double m_eff;      ///< m* [kg]
   Vec<D> v_rel;      ///< v_i - v_j [m/s]
   Spin<D> w_i, w_j;  ///< spins [rad/s]
+  /// effective moment of inertia of the relative rotation, 1/(1/I_i + 1/I_j) [kg m^2]; it
+  /// caps the rolling torque so that one step cannot reverse the relative spin
+  double i_eff = 0.0;
 };
 
 /// What one evaluation produces.
@@ -130,8 +134,11 @@ inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in, const PairPa
   if (opt.rolling_resistance && p.rolling_friction > 0.0) {
     const auto w_rel = in.w_i - in.w_j;
     const double w_len = spin_norm(w_rel);
-    if (w_len > 0.0) {
-      const auto tau = (-p.rolling_friction * in.r_eff * f_n / w_len) * w_rel;
+    if (w_len > 0.0 && dt > 0.0) {
+      // constant torque mu_r R* F_n against the relative spin, but never more than stops it
+      // within this step (a larger torque would reverse it and chatter, feeding energy in)
+      const double torque = std::min(p.rolling_friction * in.r_eff * f_n, 0.5 * in.i_eff * w_len / dt);
+      const auto tau = (-torque / w_len) * w_rel;
       out.torque_i += tau;
       out.torque_j -= tau;
       out.rolling_work = -spin_dot(tau, w_rel) * dt;

@@ -100,7 +100,7 @@ void Simulation<D>::step() {
   for (std::size_t k = 0; k < walls.size(); ++k) {
     Wall<D>& w = walls[k];
     m_wall_force_old[k] = w.force;
-    if (w.mass > 0.0) {
+    if (w.mass > 0.0 && !w.held) {
       const double f_along = dot(w.force + w.mass * params.gravity, w.normal);
       w.velocity += (0.5 * dt * f_along / w.mass) * w.normal;
     }
@@ -119,6 +119,7 @@ void Simulation<D>::step() {
   for (std::size_t k = 0; k < walls.size(); ++k) {
     Wall<D>& w = walls[k];
     if (w.mass > 0.0) {
+      if (w.held) continue;
       const double f_along = dot(w.force + w.mass * params.gravity, w.normal);
       w.velocity += (0.5 * dt * f_along / w.mass) * w.normal;
     } else {
@@ -196,6 +197,10 @@ void Simulation<D>::pair_kernel(double dt) {
       in.v_rel = p.v[i] - p.v[j];
       in.w_i = p.w[i];
       in.w_j = p.w[j];
+      in.i_eff = fi && fj ? 0.0
+                 : fi     ? p.inertia[j]
+                 : fj     ? p.inertia[i]
+                          : p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]);
       const PairParams& pp = materials.pair(p.material[i], p.material[j]);
       const ContactOutput<D> out = evaluate_contact(in, pp, params.contact, history[k], dt);
 
@@ -252,6 +257,7 @@ void Simulation<D>::wall_kernel(double dt) {
       in.v_rel = p.v[i] - w.velocity;
       in.w_i = p.w[i];
       in.w_j = Spin<D>{};
+      in.i_eff = p.fixed_motion(i) ? 0.0 : p.inertia[i];
       const PairParams& pp = materials.pair(p.material[i], w.material);
       const ContactOutput<D> out = evaluate_contact(in, pp, params.contact, hist[i], dt);
       p.f[i] += out.force;

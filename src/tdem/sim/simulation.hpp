@@ -84,6 +84,15 @@ class Simulation {
     m_external_wall_heat += to_walls;
   }
 
+  /// Catches a free wall (hammer) and holds it where it is: its kinetic energy is booked
+  /// as dissipated (it is caught at its turning point, where that is small).
+  void hold_wall(std::size_t k) {
+    Wall<D>& w = walls[k];
+    m_dissipated += 0.5 * w.mass * norm2(w.velocity);
+    w.velocity = Vec<D>{};
+    w.held = true;
+  }
+
   /// Resets the tangential history of particle i with every wall (used by tests and
   /// generators that place particles by hand).
   void clear_wall_history();

@@ -37,6 +37,9 @@ struct StageConfig {
   double hammer_mass = 0.0;    ///< M [kg]
   double hammer_speed = 0.0;   ///< v0 towards the bed [m/s]
   double hammer_gap = 0.0;     ///< gap left between hammer and bed at the start [m]
+  /// catch the hammer when it turns (its speed towards the bed reaches zero) and hold it
+  /// there for the rest of the run, as an HVC press holds the punch after the blow
+  bool hold_hammer = false;
   // relax
   RelaxSolver solver = RelaxSolver::implicit;
   double first_step = 0.0;     ///< implicit: first step [s] (0 = automatic)

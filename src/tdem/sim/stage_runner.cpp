@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "tdem/sim/probe.hpp"
 #include "tdem/thermal/relaxation_solver.hpp"
@@ -69,10 +70,11 @@ double solid_fraction(const Simulation<D>& sim, const std::optional<std::array<d
 
 namespace {
 
-/// Coupled stepping until `done` says so, checking every check_interval of simulated time.
-template <int D, class Done>
+/// Coupled stepping until `done` says so, checking every check_interval of simulated time;
+/// `each_step` runs after every step, before the observer sees it.
+template <int D, class Done, class EachStep>
 bool step_until(const StageConfig& stage, Simulation<D>& sim, StageObserver<D>& observer,
-                StageResult& result, Done&& done) {
+                StageResult& result, Done&& done, EachStep&& each_step) {
   const double start = sim.time();
   double next_check = start + stage.check_interval;
   while (true) {
@@ -82,6 +84,7 @@ bool step_until(const StageConfig& stage, Simulation<D>& sim, StageObserver<D>& 
     }
     sim.step();
     ++result.steps;
+    each_step();
     observer.after_step(stage, sim);
     if (sim.time() >= next_check) {
       next_check += stage.check_interval;
@@ -91,6 +94,12 @@ bool step_until(const StageConfig& stage, Simulation<D>& sim, StageObserver<D>& 
       }
     }
   }
+}
+
+template <int D, class Done>
+bool step_until(const StageConfig& stage, Simulation<D>& sim, StageObserver<D>& observer,
+                StageResult& result, Done&& done) {
+  return step_until(stage, sim, observer, result, std::forward<Done>(done), [] {});
 }
 
 template <int D>
@@ -140,34 +149,28 @@ bool run_impact(const StageConfig& stage, Simulation<D>& sim, StageObserver<D>& 
   if (hammer.kind == WallKind::plane && clearance < std::numeric_limits<double>::max())
     hammer.point += (clearance - stage.hammer_gap) * hammer.normal;
   hammer.mass = stage.hammer_mass;
+  hammer.held = false;
   hammer.velocity = stage.hammer_speed * hammer.normal;
   sim.refresh_forces();
   sim.reset_ledger_reference();  // the hammer's kinetic energy enters the account here
   const double start = sim.time();
   const double threshold = quiet_threshold(stage, sim);
+  const std::size_t hammer_index = static_cast<std::size_t>(&hammer - sim.walls.data());
   bool turned = false;
-  Wall<D>* w = &hammer;
+  auto each_step = [&] {
+    const Wall<D>& w = sim.walls[hammer_index];
+    result.hammer_peak_force = std::max(result.hammer_peak_force, std::abs(dot(w.force, w.normal)));
+    if (!turned && dot(w.velocity, w.normal) <= 0.0) {
+      turned = true;
+      if (stage.hold_hammer) sim.hold_wall(hammer_index);
+    }
+  };
   auto done = [&]() -> const char* {
-    turned = turned || dot(w->velocity, w->normal) <= 0.0;
     if (stage.duration > 0.0 && sim.time() - start >= stage.duration) return "time cap";
     if (turned && kinetic_energy_per_particle(sim) < threshold) return "hammer stopped, bed quiet";
     return nullptr;
   };
-  // track the peak hammer force every step through a thin observer wrapper
-  struct PeakObserver : StageObserver<D> {
-    StageObserver<D>& inner;
-    Wall<D>* wall;
-    double peak = 0.0;
-    PeakObserver(StageObserver<D>& o, Wall<D>* w) : inner(o), wall(w) {}
-    void after_step(const StageConfig& s, const Simulation<D>& sim) override {
-      peak = std::max(peak, std::abs(dot(wall->force, wall->normal)));
-      inner.after_step(s, sim);
-    }
-    bool stop_requested() override { return inner.stop_requested(); }
-  } peak_observer(observer, w);
-  const bool ok = step_until(stage, sim, peak_observer, result, done);
-  result.hammer_peak_force = peak_observer.peak;
-  return ok;
+  return step_until(stage, sim, observer, result, done, each_step);
 }
 
 /// Largest change of a radius since the graph was built, over the mean overlap [-].

@@ -22,6 +22,7 @@ struct Wall {
   int material = 0;
   Vec<D> velocity{};   ///< translation velocity [m/s]
   double mass = 0.0;   ///< > 0: a free rigid body moving along its normal (a hammer) [kg]
+  bool held = false;   ///< a free wall caught and held in place (it no longer moves)
   WallThermal thermal = WallThermal::adiabatic;
   double temperature = 300.0;  ///< for fixed_temperature [K]
   double heat_flux = 0.0;      ///< for heat_flux: into the particles, per contact area [W/m^2]
