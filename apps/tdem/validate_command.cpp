@@ -36,7 +36,7 @@ int run_validate(const ValidateOptions& opt) {
   }
   std::vector<validation::Row> rows;
   if (!opt.json)
-    std::printf("%-24s %-58s %13s %13s %10s %9s %s\n", "case", "quantity", "expected", "measured",
+    std::printf("%-26s %-58s %13s %13s %10s %9s %s\n", "case", "quantity", "expected", "measured",
                 "rel_error", "tolerance", "pass");
   for (const auto* c : selected) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -45,7 +45,7 @@ int run_validate(const ValidateOptions& opt) {
     for (const auto& r : case_rows) {
       rows.push_back(r);
       if (!opt.json)
-        std::printf("%-24s %-58s %13.6g %13.6g %10.3g %9.3g %s\n", r.case_name.c_str(),
+        std::printf("%-26s %-58s %13.6g %13.6g %10.3g %9.3g %s\n", r.case_name.c_str(),
                     r.quantity.c_str(), r.expected, r.measured, r.rel_error, r.tolerance,
                     r.pass ? "yes" : "NO");
     }
