@@ -58,22 +58,38 @@ inline Vec<D> tangential_velocity(const ContactInput<D>& in) {
   return v_c - dot(v_c, in.n) * in.n;
 }
 
+/// Per-pair constants of the damping, derived once per material pair (the kernel hoists them
+/// when every particle has one material): gamma_n = c_n sqrt(a m*), gamma_t = c_t sqrt(a m*).
+struct DampingConstants {
+  double c_n = 0.0;  ///< -2 sqrt(5/6) beta sqrt(2 E*)
+  double c_t = 0.0;  ///< -2 sqrt(5/6) beta sqrt(8 G*)
+  static DampingConstants of(const PairParams& p) {
+    constexpr double kDampFactor = -1.8257418583505538;  // -2 sqrt(5/6)
+    return {kDampFactor * p.beta * std::sqrt(2.0 * p.e_star),
+            kDampFactor * p.beta * std::sqrt(8.0 * p.g_star)};
+  }
+};
+
 /// Evaluates the contact and advances its history `h` by one step dt [s]. Dissipation is
 /// booked over the step with the trapezoidal rule: half from the previous step's forces,
 /// half from this step's, both times this step's relative displacement.
 template <int D>
-inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in, const PairParams& p,
-                                         const ContactOptions& opt, ContactHistory<D>& h,
-                                         double dt) {
+[[gnu::always_inline]] inline ContactOutput<D> evaluate_contact(
+    const ContactInput<D>& in, const PairParams& p, const DampingConstants& dc,
+    const ContactOptions& opt, ContactHistory<D>& h, double dt) {
+  // the previous step's spring force and energy, before the spring moves on
+  const Vec<D> spring_force_old = h.spring_force();
+  const double spring_energy_old = h.spring_energy();
   Vec<D>& xi = h.xi;
   ContactOutput<D> out{};
   const Vec<D>& n = in.n;
   const double a = std::sqrt(in.r_eff * in.delta);  // contact radius [m]
   const double s_n = 2.0 * p.e_star * a;             // normal stiffness [N/m]
   const double s_t = 8.0 * p.g_star * a;             // tangential stiffness [N/m]
-  constexpr double kDampFactor = -1.8257418583505538;  // -2 sqrt(5/6)
-  const double gamma_n = kDampFactor * p.beta * std::sqrt(s_n * in.m_eff);
-  const double gamma_t = kDampFactor * p.beta * std::sqrt(s_t * in.m_eff);
+  // gamma = -2 sqrt(5/6) beta sqrt(s m*), with s_n = 2 E* a and s_t = 8 G* a
+  const double sqrt_am = std::sqrt(a * in.m_eff);
+  const double gamma_n = dc.c_n * sqrt_am;
+  const double gamma_t = dc.c_t * sqrt_am;
 
   // Normal: Hertz spring plus dashpot, no attraction.
   const double delta_dot = dot(in.v_rel, n);  // > 0 while approaching
@@ -86,18 +102,19 @@ inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in, const PairPa
 
   // Tangential: relative velocity of the contact points, spring kept in the tangent plane.
   const Vec<D> v_t = tangential_velocity(in);
-  const double xi_len_old = norm(xi);
+  const double xi_len2_old = norm2(xi);
   xi -= dot(xi, n) * n;
-  if (const double len = norm(xi); len > 0.0) xi *= xi_len_old / len;
+  if (const double len2 = norm2(xi); len2 > 0.0) xi *= std::sqrt(xi_len2_old / len2);
   xi += v_t * dt;
 
   const double f_max = p.friction * f_n;
   Vec<D> f_spring = -s_t * xi;
-  const double f_spring_len = norm(f_spring);
+  const double f_spring_len2 = norm2(f_spring);
   Vec<D> f_t;
   bool sliding = false;
-  if (f_spring_len > f_max) {
+  if (f_spring_len2 > f_max * f_max) {
     // Gross slip: the spring is cut back to the Coulomb limit and the dashpot is idle.
+    const double f_spring_len = std::sqrt(f_spring_len2);
     const double scale = f_spring_len > 0.0 ? f_max / f_spring_len : 0.0;
     xi *= scale;
     f_spring *= scale;
@@ -106,8 +123,8 @@ inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in, const PairPa
   } else {
     // Stick: spring plus dashpot, the total still bounded by Coulomb.
     f_t = f_spring - gamma_t * v_t;
-    const double f_t_len = norm(f_t);
-    if (f_t_len > f_max && f_t_len > 0.0) f_t *= f_max / f_t_len;
+    if (const double f_t_len2 = norm2(f_t); f_t_len2 > f_max * f_max && f_t_len2 > 0.0)
+      f_t *= f_max / std::sqrt(f_t_len2);
   }
   const Vec<D> f_td = f_t - f_spring;
   const double spring_energy = 0.5 * s_t * norm2(xi);
@@ -115,15 +132,15 @@ inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in, const PairPa
   // Work the spring force takes out of the relative motion, less what the spring stored:
   // in slip this is the slip heat (mu F_n |v_t| dt in steady sliding).
   const double spring_excess =
-      -0.5 * dot(h.spring_force + f_spring, v_t) * dt - (spring_energy - h.spring_energy);
+      -0.5 * dot(spring_force_old + f_spring, v_t) * dt - (spring_energy - spring_energy_old);
   if (sliding)
     out.slip_heat = spring_excess;
   else
     out.stiffness_work = spring_excess;
-  h.spring_force = f_spring;
+  // h.xi is the new spring already; with s_t the next step recovers f_spring and the energy
+  h.stiffness = s_t;
   h.tangential_damping = f_td;
   h.normal_damping = f_nd;
-  h.spring_energy = spring_energy;
   out.force = f_t - f_n * n;
   out.elastic_energy = 0.4 * f_elastic * in.delta + spring_energy;
 
@@ -149,6 +166,14 @@ inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in, const PairPa
   return out;
 }
 
+/// As above, deriving the damping constants of the pair on the way.
+template <int D>
+inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in, const PairParams& p,
+                                         const ContactOptions& opt, ContactHistory<D>& h,
+                                         double dt) {
+  return evaluate_contact(in, p, DampingConstants::of(p), opt, h, dt);
+}
+
 }  // namespace tdem
 
 namespace tdem {
@@ -163,7 +188,7 @@ inline void release_contact(const ContactInput<D>& in, ContactHistory<D>& h, dou
   const Vec<D> v_t = tangential_velocity(in);
   damping_work = 0.5 * h.normal_damping * dot(in.v_rel, in.n) * dt -
                  0.5 * dot(h.tangential_damping, v_t) * dt;
-  stiffness_work = -0.5 * dot(h.spring_force, v_t) * dt + h.spring_energy;
+  stiffness_work = -0.5 * dot(h.spring_force(), v_t) * dt + h.spring_energy();
   h = ContactHistory<D>{};
 }
 

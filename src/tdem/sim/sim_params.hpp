@@ -29,6 +29,10 @@ struct SimParams {
   /// the current contact network (otherwise the update is refused: NumericalError)
   bool thermal_substep = false;
   double thermal_safety = 0.9;  ///< sub-steps are at most this fraction of the limit [-]
+  /// OpenMP threads of the step. 0 = automatic: omp_get_max_threads() (OMP_NUM_THREADS),
+  /// but one thread for small systems. 1 = the serial reference path. Results of different
+  /// thread counts agree to round-off; a given count is reproducible run to run.
+  int threads = 0;
 };
 
 }  // namespace tdem

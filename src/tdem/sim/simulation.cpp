@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include <omp.h>
+
 #include "tdem/contact/hertz_mindlin.hpp"
 #include "tdem/core/error.hpp"
 #include <string>
@@ -90,8 +92,11 @@ void Simulation<D>::step() {
   const double dt = params.dt;
   const std::size_t n = p.size();
 
+  const int nt = thread_count();
+  const long ln = static_cast<long>(n);
   // First half-kick and drift.
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
+  for (long i = 0; i < ln; ++i) {
     if (p.fixed_motion(i)) continue;
     p.v[i] += (0.5 * dt / p.mass[i]) * p.f[i];
     p.w[i] += (0.5 * dt / p.inertia[i]) * p.torque[i];
@@ -111,7 +116,8 @@ void Simulation<D>::step() {
   compute_forces(dt);
 
   // Second half-kick.
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
+  for (long i = 0; i < ln; ++i) {
     if (p.fixed_motion(i)) continue;
     p.v[i] += (0.5 * dt / p.mass[i]) * p.f[i];
     p.w[i] += (0.5 * dt / p.inertia[i]) * p.torque[i];
@@ -137,97 +143,235 @@ void Simulation<D>::step() {
 }
 
 template <int D>
+int Simulation<D>::thread_count() const {
+  if (params.threads > 0) return params.threads;
+  // automatic: a parallel region costs microseconds, more than a small system's step
+  if (particles.size() < 4096) return 1;
+  return std::max(1, omp_get_max_threads());
+}
+
+template <int D>
+bool Simulation<D>::wall_candidates_valid() const {
+  if (m_wall_builds != m_list.builds() || m_wall_candidates.size() != walls.size()) return false;
+  const double limit = 0.5 * m_list.skin();
+  for (std::size_t k = 0; k < walls.size(); ++k)
+    if (!(norm(walls[k].point - m_wall_point_build[k]) <= limit)) return false;
+  return true;
+}
+
+template <int D>
+void Simulation<D>::build_wall_candidates() {
+  // Valid while particles move (and grow) by at most skin/2 (the neighbour list's own
+  // rebuild test) and each wall by at most skin/2 (wall_candidates_valid).
+  const auto& p = particles;
+  const std::size_t n = p.size();
+  const double skin = m_list.skin();
+  m_wall_candidates.resize(walls.size());
+  m_wall_point_build.resize(walls.size());
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    const Wall<D>& w = walls[k];
+    auto& c = m_wall_candidates[k];
+    c.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      if (!(w.clearance(p.x[i]) - p.radius[i] >= skin) || m_wall_history[k][i].active())
+        c.push_back(static_cast<std::uint32_t>(i));
+    m_wall_point_build[k] = w.point;
+    std::fill(m_wall_conductance[k].begin(), m_wall_conductance[k].end(), 0.0);
+    std::fill(m_wall_flux[k].begin(), m_wall_flux[k].end(), 0.0);
+  }
+  m_wall_builds = m_list.builds();
+}
+
+template <int D>
 void Simulation<D>::compute_forces(double dt_history) {
   auto& p = particles;
   const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    p.f[i] = p.mass[i] * params.gravity;
-    p.torque[i] = Spin<D>{};
-    p.heat_rate[i] = 0.0;
-    m_conductance_sum[i] = 0.0;
-  }
+  const int nt = thread_count();
   m_stats = ContactStats{};
   m_elastic = 0.0;
+  m_hot.resize(n);
+  m_acc.resize(nt);
+  m_tally.assign(nt, Tally{});
+  // row split: equal pair counts per thread (deterministic for a given thread count)
+  if (m_split_builds != m_list.builds() || m_row_split.size() != static_cast<std::size_t>(nt) + 1) {
+    const auto& offsets = m_list.offsets();
+    m_row_split.assign(nt + 1, 0);
+    m_row_split[nt] = static_cast<std::uint32_t>(n);
+    if (n > 0) {
+      const double total = offsets[n];
+      for (int t = 1; t < nt; ++t) {
+        const auto target = static_cast<std::uint32_t>(total * t / nt);
+        const auto row = static_cast<std::uint32_t>(
+            std::lower_bound(offsets.begin(), offsets.end() - 1, target) - offsets.begin());
+        m_row_split[t] = std::max(m_row_split[t - 1], row);
+      }
+    }
+    m_split_builds = m_list.builds();
+  }
+  // setup and outside re-evaluations (dt 0) may follow hand-made moves: rebuild the walls'
+  // candidates then; in the step they follow the list.
+  if (dt_history == 0.0 || !wall_candidates_valid()) build_wall_candidates();
   pair_kernel(dt_history);
   wall_kernel(dt_history);
+  reduce_accumulators(nt);
 }
+
+namespace {
+template <class Acc>
+inline void add_acc(Acc& a, const Acc& b) {
+  a.f += b.f;
+  a.torque += b.torque;
+  a.heat_rate += b.heat_rate;
+  a.conductance_sum += b.conductance_sum;
+  a.heat_pending += b.heat_pending;
+}
+}  // namespace
 
 template <int D>
 void Simulation<D>::pair_kernel(double dt) {
   auto& p = particles;
-  const auto& offsets = m_list.offsets();
-  const auto& partners = m_list.partners();
-  auto& history = m_list.history();
-  auto& conductance = m_list.conductance();
-  const std::size_t n = p.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const std::uint32_t j = partners[k];
-      const Vec<D> d = p.x[j] - p.x[i];
-      const double dist2 = norm2(d);
-      const double r_sum = p.radius[i] + p.radius[j];
-      if (dist2 >= r_sum * r_sum) {
-        if (history[k].active()) {
-          ContactInput<D> in;
-          in.n = d / std::sqrt(dist2);
-          in.r_i = p.radius[i];
-          in.r_j = p.radius[j];
-          in.v_rel = p.v[i] - p.v[j];
-          in.w_i = p.w[i];
-          in.w_j = p.w[j];
-          book_release(history[k], in, materials.pair(p.material[i], p.material[j]), i, j,
-                       nullptr, dt);
-        }
-        conductance[k] = 0.0;
-        continue;
-      }
-      const double dist = std::sqrt(dist2);
-      ContactInput<D> in;
-      in.n = d / dist;
-      in.delta = r_sum - dist;
-      in.r_i = p.radius[i];
-      in.r_j = p.radius[j];
-      in.r_eff = in.r_i * in.r_j / r_sum;
-      // a held particle acts as infinitely heavy for the damping
-      const bool fi = p.fixed_motion(i), fj = p.fixed_motion(j);
-      in.m_eff = fi && fj ? p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j])
-                 : fi     ? p.mass[j]
-                 : fj     ? p.mass[i]
-                          : p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-      in.v_rel = p.v[i] - p.v[j];
-      in.w_i = p.w[i];
-      in.w_j = p.w[j];
-      in.i_eff = fi && fj ? 0.0
-                 : fi     ? p.inertia[j]
-                 : fj     ? p.inertia[i]
-                          : p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]);
-      const PairParams& pp = materials.pair(p.material[i], p.material[j]);
-      const ContactOutput<D> out = evaluate_contact(in, pp, params.contact, history[k], dt);
+  const long n = static_cast<long>(p.size());
+  const int nt = static_cast<int>(m_acc.size());
+  const std::uint32_t* offsets = m_list.offsets().data();
+  const std::uint32_t* partners = m_list.partners().data();
+  ContactHistory<D>* history = m_list.history().data();
+  double* conductance = m_list.conductance().data();
+  const bool rolling = params.contact.rolling_resistance;
+  const bool frictional_heat = params.frictional_heat, damping_heat = params.damping_heat;
+  const ContactOptions opt = params.contact;
+  const std::uint8_t* flags = p.flags.data();
+  const int* material = p.material.data();
+  Hot* hot = m_hot.data();
+  bool any_fixed = false;
+  int mat_lo = std::numeric_limits<int>::max(), mat_hi = std::numeric_limits<int>::lowest();
 
-      p.f[i] += out.force;
-      p.f[j] -= out.force;
-      p.torque[i] += out.torque_i;
-      p.torque[j] += out.torque_j;
-      const double q = out.conductance * (p.temperature[i] - p.temperature[j]);  // i -> j [W]
-      p.heat_rate[i] -= q;
-      p.heat_rate[j] += q;
-      conductance[k] = out.conductance;
-      m_conductance_sum[i] += out.conductance;
-      m_conductance_sum[j] += out.conductance;
-      m_elastic += out.elastic_energy;
-
-      book_dissipation(out, pp, i, j, nullptr);
-      ++m_stats.particle_contacts;
-      m_stats.max_overlap_ratio =
-          std::max(m_stats.max_overlap_ratio, in.delta / std::min(in.r_i, in.r_j));
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    // gather what the kernel reads into the packed records
+#pragma omp for schedule(static) reduction(|| : any_fixed) reduction(min : mat_lo) \
+    reduction(max : mat_hi)
+    for (long i = 0; i < n; ++i) {
+      Hot& h = hot[i];
+      h.x = p.x[i];
+      h.r = p.radius[i];
+      h.v = p.v[i];
+      h.temperature = p.temperature[i];
+      h.w = p.w[i];
+      h.mass = p.mass[i];
+      any_fixed = any_fixed || (flags[i] & kFixedMotion);
+      mat_lo = std::min(mat_lo, material[i]);
+      mat_hi = std::max(mat_hi, material[i]);
     }
+    const bool single = n > 0 && mat_lo == mat_hi;
+    const PairParams pp0 = single ? materials.pair(mat_lo, mat_lo) : PairParams{};
+    const DampingConstants dc0 = DampingConstants::of(pp0);
+    const int team = omp_get_num_threads();
+    for (int part = omp_get_thread_num(); part < nt; part += team) {
+      auto& acc_vec = m_acc[part];
+      acc_vec.assign(static_cast<std::size_t>(n), Acc{});
+      Acc* acc = acc_vec.data();
+      Tally tl{};
+      // shares the heat of one contact between i (a) and j (b); sums the causes
+      auto book = [&](Acc& a, Acc& b, double share, double friction, double damping,
+                      double stiffness) {
+        const double heat = (frictional_heat ? friction : 0.0) + (damping_heat ? damping : 0.0);
+        a.heat_pending += share * heat;
+        b.heat_pending += (1.0 - share) * heat;
+        tl.friction += friction;
+        tl.damping += damping;
+        tl.stiffness += stiffness;
+      };
+      for (std::uint32_t i = m_row_split[part]; i < m_row_split[part + 1]; ++i) {
+        const Hot hi = hot[i];
+        Acc ai{};
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+          const std::uint32_t j = partners[k];
+          const Hot& hj = hot[j];
+          const Vec<D> d = hj.x - hi.x;
+          const double dist2 = norm2(d);
+          const double r_sum = hi.r + hj.r;
+          if (dist2 >= r_sum * r_sum) {
+            if (history[k].active()) {
+              ContactInput<D> in;
+              in.n = d / std::sqrt(dist2);
+              in.r_i = hi.r;
+              in.r_j = hj.r;
+              in.v_rel = hi.v - hj.v;
+              in.w_i = hi.w;
+              in.w_j = hj.w;
+              const PairParams& pp = single ? pp0 : materials.pair(material[i], material[j]);
+              double damping = 0.0, stiffness = 0.0;
+              release_contact(in, history[k], dt, damping, stiffness);
+              book(ai, acc[j], pp.heat_share_i, 0.0, damping, stiffness);
+            }
+            conductance[k] = 0.0;
+            continue;
+          }
+          const double dist = std::sqrt(dist2);
+          ContactInput<D> in;
+          in.n = d / dist;
+          in.delta = r_sum - dist;
+          in.r_i = hi.r;
+          in.r_j = hj.r;
+          in.r_eff = in.r_i * in.r_j / r_sum;
+          in.v_rel = hi.v - hj.v;
+          in.w_i = hi.w;
+          in.w_j = hj.w;
+          if (!any_fixed) {
+            in.m_eff = hi.mass * hj.mass / (hi.mass + hj.mass);
+            in.i_eff = rolling ? p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]) : 0.0;
+          } else {
+            // a held particle acts as infinitely heavy for the damping
+            const bool fi = p.fixed_motion(i), fj = p.fixed_motion(j);
+            in.m_eff = fi && fj ? hi.mass * hj.mass / (hi.mass + hj.mass)
+                       : fi     ? hj.mass
+                       : fj     ? hi.mass
+                                : hi.mass * hj.mass / (hi.mass + hj.mass);
+            in.i_eff = fi && fj ? 0.0
+                       : fi     ? p.inertia[j]
+                       : fj     ? p.inertia[i]
+                                : p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]);
+          }
+          const PairParams& pp = single ? pp0 : materials.pair(material[i], material[j]);
+          const ContactOutput<D> out = evaluate_contact(
+              in, pp, single ? dc0 : DampingConstants::of(pp), opt, history[k], dt);
+
+          Acc& aj = acc[j];
+          ai.f += out.force;
+          aj.f -= out.force;
+          ai.torque += out.torque_i;
+          aj.torque += out.torque_j;
+          const double q = out.conductance * (hi.temperature - hj.temperature);  // i -> j [W]
+          ai.heat_rate -= q;
+          aj.heat_rate += q;
+          conductance[k] = out.conductance;
+          ai.conductance_sum += out.conductance;
+          aj.conductance_sum += out.conductance;
+          tl.elastic += out.elastic_energy;
+          book(ai, aj, pp.heat_share_i, out.slip_heat + out.rolling_work, out.damping_work,
+               out.stiffness_work);
+          ++tl.contacts;
+          // max of delta / R_min without a division per contact
+          if (const double r_min = std::min(in.r_i, in.r_j); in.delta > tl.max_overlap_ratio * r_min)
+            tl.max_overlap_ratio = std::max(tl.max_overlap_ratio, in.delta / r_min);
+        }
+        add_acc(acc[i], ai);
+      }
+      m_tally[part] = tl;
+    }
+  }
+  for (const Tally& tl : m_tally) {
+    m_stats.particle_contacts += tl.contacts;
+    m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, tl.max_overlap_ratio);
   }
 }
 
 template <int D>
 void Simulation<D>::wall_kernel(double dt) {
   auto& p = particles;
-  const std::size_t n = p.size();
+  Acc* acc = m_acc[0].data();
+  Tally& tl = m_tally[0];
+  const bool frictional_heat = params.frictional_heat, damping_heat = params.damping_heat;
   for (std::size_t k = 0; k < walls.size(); ++k) {
     Wall<D>& w = walls[k];
     w.force = Vec<D>{};
@@ -235,96 +379,110 @@ void Simulation<D>::wall_kernel(double dt) {
     auto& hist = m_wall_history[k];
     auto& wall_h = m_wall_conductance[k];
     auto& wall_q = m_wall_flux[k];
-    for (std::size_t i = 0; i < n; ++i) {
+    double wall_heat = 0.0;
+    auto book = [&](Acc& a, double share, double friction, double damping, double stiffness) {
+      const double heat = (frictional_heat ? friction : 0.0) + (damping_heat ? damping : 0.0);
+      a.heat_pending += share * heat;
+      wall_heat += (1.0 - share) * heat;
+      tl.friction += friction;
+      tl.damping += damping;
+      tl.stiffness += stiffness;
+    };
+    for (const std::uint32_t i : m_wall_candidates[k]) {
+      const Hot& hi = m_hot[i];
       ContactInput<D> in;
       wall_h[i] = 0.0;
       wall_q[i] = 0.0;
-      if (!w.touch(p.x[i], p.radius[i], in.delta, in.n)) {
+      if (!w.touch(hi.x, hi.r, in.delta, in.n)) {
         if (hist[i].active()) {
-          in.r_i = p.radius[i];
+          in.r_i = hi.r;
           in.r_j = 0.0;
-          in.v_rel = p.v[i] - w.velocity;
-          in.w_i = p.w[i];
+          in.v_rel = hi.v - w.velocity;
+          in.w_i = hi.w;
           in.w_j = Spin<D>{};
-          book_release(hist[i], in, materials.pair(p.material[i], w.material), i, 0, &w, dt);
+          double damping = 0.0, stiffness = 0.0;
+          release_contact(in, hist[i], dt, damping, stiffness);
+          book(acc[i], materials.pair(p.material[i], w.material).heat_share_i, 0.0, damping,
+               stiffness);
         }
         continue;
       }
-      in.r_i = p.radius[i];
+      in.r_i = hi.r;
       in.r_j = 0.0;
-      in.r_eff = p.radius[i];
-      in.m_eff = p.mass[i];
-      in.v_rel = p.v[i] - w.velocity;
-      in.w_i = p.w[i];
+      in.r_eff = hi.r;
+      in.m_eff = hi.mass;
+      in.v_rel = hi.v - w.velocity;
+      in.w_i = hi.w;
       in.w_j = Spin<D>{};
       in.i_eff = p.fixed_motion(i) ? 0.0 : p.inertia[i];
       const PairParams& pp = materials.pair(p.material[i], w.material);
       const ContactOutput<D> out = evaluate_contact(in, pp, params.contact, hist[i], dt);
-      p.f[i] += out.force;
-      p.torque[i] += out.torque_i;
+      Acc& a = acc[i];
+      a.f += out.force;
+      a.torque += out.torque_i;
       w.force -= out.force;
       ++w.contacts;
       ++m_stats.wall_contacts;
-      m_elastic += out.elastic_energy;
+      tl.elastic += out.elastic_energy;
       m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, in.delta / in.r_i);
 
       // Heat: conduction into the wall by its thermal condition, then the dissipation shares.
       if (w.thermal == WallThermal::fixed_temperature) {
-        const double q = out.conductance * (p.temperature[i] - w.temperature);
-        p.heat_rate[i] -= q;
-        m_conductance_sum[i] += out.conductance;
+        const double q = out.conductance * (hi.temperature - w.temperature);
+        a.heat_rate -= q;
+        a.conductance_sum += out.conductance;
         wall_h[i] = out.conductance;
       } else if (w.thermal == WallThermal::heat_flux) {
-        const double a = std::sqrt(in.r_eff * in.delta) * params.contact.contact_radius_factor;
-        const double area = D == 3 ? std::numbers::pi * a * a
-                                   : 2.0 * a *
+        const double ac = std::sqrt(in.r_eff * in.delta) * params.contact.contact_radius_factor;
+        const double area = D == 3 ? std::numbers::pi * ac * ac
+                                   : 2.0 * ac *
                                          (params.mass_model == MassModel2D::cylinder
                                               ? params.thickness
-                                              : 2.0 * p.radius[i]);
+                                              : 2.0 * hi.r);
         const double q = w.heat_flux * area;
-        p.heat_rate[i] += q;
+        a.heat_rate += q;
         wall_q[i] = q;
       }
-      book_dissipation(out, pp, i, 0, &w);
+      book(a, pp.heat_share_i, out.slip_heat + out.rolling_work, out.damping_work,
+           out.stiffness_work);
     }
+    w.heat += wall_heat;
   }
 }
 
 template <int D>
-void Simulation<D>::book_dissipation(const ContactOutput<D>& out, const PairParams& pp,
-                                     std::size_t i, std::size_t j, Wall<D>* wall) {
+void Simulation<D>::reduce_accumulators(int nt) {
   auto& p = particles;
-  auto share = [&](double joules) {
-    p.heat_pending[i] += pp.heat_share_i * joules;
-    if (wall)
-      wall->heat += (1.0 - pp.heat_share_i) * joules;
-    else
-      p.heat_pending[j] += (1.0 - pp.heat_share_i) * joules;
-  };
-  const double friction_j = out.slip_heat + out.rolling_work;
-  if (params.frictional_heat) {
-    share(friction_j);
-    m_friction_heat += friction_j;
-  } else {
-    m_dissipated += friction_j;
+  const long n = static_cast<long>(p.size());
+  const Vec<D> g = params.gravity;
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
+  for (long i = 0; i < n; ++i) {
+    Acc s = m_acc[0][i];
+    for (int t = 1; t < nt; ++t) add_acc(s, m_acc[t][i]);
+    p.f[i] = p.mass[i] * g + s.f;
+    p.torque[i] = s.torque;
+    p.heat_rate[i] = s.heat_rate;
+    m_conductance_sum[i] = s.conductance_sum;
+    p.heat_pending[i] += s.heat_pending;
   }
-  if (params.damping_heat) {
-    share(out.damping_work);
-    m_damping_heat += out.damping_work;
-  } else {
-    m_dissipated += out.damping_work;
+  double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
+  for (const Tally& tl : m_tally) {
+    elastic += tl.elastic;
+    friction += tl.friction;
+    damping += tl.damping;
+    stiffness += tl.stiffness;
   }
-  m_dissipated += out.stiffness_work;
-  m_mindlin_work += out.stiffness_work;
-}
-
-template <int D>
-void Simulation<D>::book_release(ContactHistory<D>& h, const ContactInput<D>& in,
-                                 const PairParams& pp, std::size_t i, std::size_t j,
-                                 Wall<D>* wall, double dt) {
-  ContactOutput<D> out{};
-  release_contact(in, h, dt, out.damping_work, out.stiffness_work);
-  book_dissipation(out, pp, i, j, wall);
+  m_elastic = elastic;
+  if (params.frictional_heat)
+    m_friction_heat += friction;
+  else
+    m_dissipated += friction;
+  if (params.damping_heat)
+    m_damping_heat += damping;
+  else
+    m_dissipated += damping;
+  m_dissipated += stiffness;
+  m_mindlin_work += stiffness;
 }
 
 template <int D>

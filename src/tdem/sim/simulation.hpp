@@ -93,6 +93,10 @@ class Simulation {
     w.held = true;
   }
 
+  /// OpenMP threads the step uses: params.threads, or with 0 omp_get_max_threads()
+  /// (OMP_NUM_THREADS), but 1 below 4,096 particles.
+  int thread_count() const;
+
   /// Resets the tangential history of particle i with every wall (used by tests and
   /// generators that place particles by hand).
   void clear_wall_history();
@@ -101,17 +105,50 @@ class Simulation {
   void compute_forces(double dt_history);
   void pair_kernel(double dt_history);
   void wall_kernel(double dt_history);
-  /// Books the dissipation of one evaluated contact (shares heat between i and the body j,
-  /// which is a particle index or, when `wall` is set, that wall).
-  void book_dissipation(const ContactOutput<D>& out, const PairParams& pp, std::size_t i,
-                        std::size_t j, Wall<D>* wall);
-  /// Books the last half-step of a contact that has just opened, then clears its history.
-  void book_release(ContactHistory<D>& h, const ContactInput<D>& in, const PairParams& pp,
-                    std::size_t i, std::size_t j, Wall<D>* wall, double dt);
   void update_temperatures(double dt_thermal);
+  /// Per-wall candidate lists: every particle that may touch the wall before the next
+  /// neighbour-list rebuild (clearance < R + skin), plus any with open wall history.
+  void build_wall_candidates();
+  bool wall_candidates_valid() const;
+  void reduce_accumulators(int nt);
   void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
 
+  /// What the pair kernel reads of a particle, packed into one record (one or two cache
+  /// lines instead of one line from each of six separate arrays).
+  struct Hot {
+    Vec<D> x;
+    double r;
+    Vec<D> v;
+    double temperature;
+    Spin<D> w;
+    double mass;
+  };
+  /// What a force evaluation adds to a particle (one buffer per thread).
+  struct Acc {
+    Vec<D> f;
+    Spin<D> torque;
+    double heat_rate;
+    double conductance_sum;
+    double heat_pending;
+  };
+  /// Per-thread sums of one force evaluation (padded against false sharing).
+  struct alignas(64) Tally {
+    double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
+    double max_overlap_ratio = 0.0;
+    long contacts = 0;
+  };
+
   NeighborList<D> m_list;
+  std::vector<Hot> m_hot;
+  std::vector<std::vector<Acc>> m_acc;  // per thread, per particle
+  std::vector<Tally> m_tally;           // per thread
+  std::vector<std::uint32_t> m_row_split;  // rows of thread t: [split[t], split[t+1])
+  long m_split_builds = -1;
+  std::vector<std::vector<std::uint32_t>> m_wall_candidates;  // per wall, ascending
+  std::vector<Vec<D>> m_wall_point_build;  // wall points when the candidates were built
+  long m_wall_builds = -1;                 // list builds when the candidates were built
+  bool m_any_fixed_motion = false;
+  int m_single_material = -1;  // the one material of all particles, or -1
   std::vector<std::vector<ContactHistory<D>>> m_wall_history;  // per wall, per particle
   std::vector<std::vector<double>> m_wall_conductance;  // per wall, per particle [W/K]
   std::vector<std::vector<double>> m_wall_flux;         // per wall, per particle inflow [W]

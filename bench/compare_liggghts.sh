@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Side-by-side benchmark: the confined dense FCC crystal with conduction (21,952 spheres,
+# 123,984 contacts, 6 walls, 2,000 steps of 2e-7 s) in LIGGGHTS 3.8 and in tdem, on 1 and
+# 2 processes / threads, in one run on the same machine. See docs/BENCHMARKS.md.
+#
+#   bench/compare_liggghts.sh            # tdem from build/release (TDEM=... to override)
+#
+# Installs LIGGGHTS (Debian package `liggghts`) with apt-get when it is missing; where that
+# is not possible it says so and runs tdem only.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$PWD
+TDEM=${TDEM:-build/release/tdem}
+THREADS=${THREADS:-"1 2"}
+WORK=$(mktemp -d /tmp/tdem_compare.XXXXXX)
+STEPS=2000
+ATOMS=21952
+
+[[ -x $TDEM ]] || { echo "no tdem binary at $TDEM: build it (make release) or set TDEM=" >&2; exit 1; }
+[[ -f bench/dense_fcc_sites.csv ]] || python3 bench/gen_dense_fcc_sites.py
+
+have_liggghts=1
+if ! command -v liggghts >/dev/null; then
+  echo "liggghts not found: trying apt-get install -y liggghts" >&2
+  if ! { apt-get install -y liggghts >/dev/null 2>&1 ||
+         { apt-get update >/dev/null 2>&1 && apt-get install -y liggghts >/dev/null 2>&1; }; }; then
+    echo "LIGGGHTS could not be installed here: running tdem only" >&2
+    have_liggghts=0
+  fi
+fi
+
+rate() { python3 -c "print(f'{$ATOMS*$STEPS/$1:.3e}')"; }
+
+declare -A LOOP
+printf '%-24s %10s %16s %10s %14s\n' "run" "loop [s]" "particle-steps/s" "contacts" "mean T [K]"
+if ((have_liggghts)); then
+  for np in 1 2; do
+    d=$WORK/liggghts_np$np
+    mkdir -p "$d"
+    cp bench/liggghts-dense-fcc-thermal.in "$d/in.fcc"
+    if ((np == 1)); then
+      (cd "$d" && liggghts -in in.fcc > out.txt 2>&1) || { echo "liggghts failed: $d/out.txt" >&2; continue; }
+    else
+      (cd "$d" && mpirun -np $np --allow-run-as-root --oversubscribe liggghts -in in.fcc > out.txt 2>&1) ||
+        { echo "mpirun liggghts failed: $d/out.txt" >&2; continue; }
+    fi
+    loop=$(awk '/^Loop time of/ {t=$4} END {print t}' "$d/out.txt")
+    # last thermo row: step atoms ke c_ncont c_tprobe c_tall cpu (c_ncont counts each pair twice)
+    read -r ncont tall < <(awk -v s=$STEPS '$1==s && NF==7 {c=$4; t=$6} END {print c/2, t}' "$d/out.txt")
+    LOOP[liggghts_$np]=$loop
+    printf '%-24s %10.2f %16s %10s %14s\n' "LIGGGHTS $np proc" "$loop" "$(rate "$loop")" "$ncont" "$tall"
+  done
+fi
+for nt in $THREADS; do
+  d=$WORK/tdem_t$nt
+  OMP_NUM_THREADS=$nt "$TDEM" run bench/dense_fcc_thermal.toml --out "$d" --force > "$d.log" 2>&1 ||
+    { echo "tdem failed: $d.log" >&2; exit 1; }
+  read -r loop ncont tall steps < <(python3 - "$d/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+run = [st for st in s["stages"] if st["kind"] == "run"][0]
+print(run["wall_clock"], s["contacts"]["particle"], s["temperature"]["mean"], s["steps"])
+PY
+)
+  [[ $steps == "$STEPS" ]] || echo "warning: tdem ran $steps steps" >&2
+  LOOP[tdem_$nt]=$loop
+  printf '%-24s %10.2f %16s %10s %14s\n' "tdem $nt thread(s)" "$loop" "$(rate "$loop")" "$ncont" "$tall"
+done
+echo
+ratio() { python3 -c "print(f'{$1/$2:.2f}')"; }
+for nt in $THREADS; do
+  for np in 1 2; do
+    [[ -n ${LOOP[liggghts_$np]:-} && -n ${LOOP[tdem_$nt]:-} ]] &&
+      echo "tdem $nt thread(s) vs LIGGGHTS $np proc: $(ratio "${LOOP[liggghts_$np]}" "${LOOP[tdem_$nt]}")x"
+  done
+done
+[[ -n ${LOOP[tdem_1]:-} && -n ${LOOP[tdem_2]:-} ]] &&
+  echo "tdem 1 -> 2 threads: $(ratio "${LOOP[tdem_1]}" "${LOOP[tdem_2]}")x"
+[[ -n ${LOOP[liggghts_1]:-} && -n ${LOOP[liggghts_2]:-} ]] &&
+  echo "LIGGGHTS 1 -> 2 procs: $(ratio "${LOOP[liggghts_1]}" "${LOOP[liggghts_2]}")x"
+echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores; tdem: $TDEM; outputs in $WORK"

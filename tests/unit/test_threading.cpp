@@ -1,0 +1,111 @@
+// The step with 1 and with several OpenMP threads: the same run to round-off (positions,
+// velocities, temperatures, the ledger), and a given thread count reproducible bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "tdem/sim/simulation.hpp"
+#include "tdem/validation/scenes.hpp"
+
+namespace {
+
+using namespace tdem;
+
+/// A dense, slightly compressed and shaken FCC packing of 2 materials in a box of 5 walls
+/// (open top, one hot wall), some particles held: every kernel path runs, contacts open
+/// and close.
+Simulation<3> dense_packing(int threads) {
+  Simulation<3> sim;
+  const int iron = sim.materials.add(validation::make_material("iron", 1e8, 0.29, 7800, 0.5, 0.3));
+  const int steel = sim.materials.add(validation::make_material("steel", 2e8, 0.3, 7850, 0.6, 0.4));
+  sim.materials.finalize(DampingModel::calibrated);
+  const double a = 2.0e-3 * std::sqrt(2.0), r = 1.004e-3;  // neighbours 2 mm apart, 8 um overlap
+  const int nx = 10, nz = 12;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 2 * nz; ++k)
+    for (int j = 0; j < 2 * nx; ++j)
+      for (int i = 0; i < 2 * nx; ++i) {
+        if ((i + j + k) % 2) continue;
+        const Vec3 x{{i * a / 2 + 1e-6 * u(rng), j * a / 2 + 1e-6 * u(rng), k * a / 2 + 1e-6 * u(rng)}};
+        const std::size_t p = sim.particles.add(x, r * (1.0 + 0.01 * u(rng)),
+                                                (i + k) % 3 == 0 ? steel : iron,
+                                                300.0 + 400.0 * (k < 6) + 10.0 * u(rng));
+        sim.particles.v[p] = Vec3{{0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)}};
+        if (k == 0 && i % 4 == 0) sim.particles.flags[p] |= kFixedMotion;
+      }
+  const double hi = (nx - 0.5) * a + 0.999e-3;
+  auto wall = [&](Vec3 point, Vec3 normal) {
+    Wall<3> w;
+    w.point = point;
+    w.normal = normal;
+    w.material = steel;
+    sim.walls.push_back(w);
+    return &sim.walls.back();
+  };
+  wall(Vec3{{-0.999e-3, 0, 0}}, Vec3{{1, 0, 0}});
+  wall(Vec3{{hi, 0, 0}}, Vec3{{-1, 0, 0}});
+  wall(Vec3{{0, -0.999e-3, 0}}, Vec3{{0, 1, 0}});
+  wall(Vec3{{0, hi, 0}}, Vec3{{0, -1, 0}});
+  Wall<3>* floor = wall(Vec3{{0, 0, -0.999e-3}}, Vec3{{0, 0, 1}});
+  floor->thermal = WallThermal::fixed_temperature;
+  floor->temperature = 350.0;
+  sim.params.dt = 2e-7;
+  sim.params.gravity = Vec3{{0, 0, -9.81}};
+  sim.params.skin = 2e-4;
+  sim.params.damping_heat = true;
+  sim.params.threads = threads;
+  sim.setup();
+  return sim;
+}
+
+void expect_same(const Simulation<3>& a, const Simulation<3>& b, double rel) {
+  const auto& pa = a.particles;
+  const auto& pb = b.particles;
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t i = 0; i < pa.size(); ++i)
+    for (int d = 0; d < 3; ++d) {
+      ASSERT_NEAR(pa.x[i][d], pb.x[i][d], 1e-3 * rel) << i;  // lengths ~ 1 mm
+      ASSERT_NEAR(pa.v[i][d], pb.v[i][d], 0.05 * rel) << i;  // speeds ~ 0.05 m/s
+      ASSERT_NEAR(pa.w[i][d], pb.w[i][d], 100.0 * rel) << i;
+      ASSERT_NEAR(pa.temperature[i], pb.temperature[i], 700.0 * rel) << i;
+    }
+  const EnergyLedger la = a.ledger(), lb = b.ledger();
+  const double scale = std::abs(la.gravitational) + std::abs(la.elastic) + std::abs(la.kinetic);
+  EXPECT_NEAR(la.kinetic, lb.kinetic, scale * rel);
+  EXPECT_NEAR(la.elastic, lb.elastic, scale * rel);
+  EXPECT_NEAR(la.heat_particles, lb.heat_particles, scale * rel);
+  EXPECT_NEAR(la.heat_walls, lb.heat_walls, scale * rel);
+  EXPECT_NEAR(la.dissipated, lb.dissipated, scale * rel);
+  EXPECT_NEAR(la.friction_heat, lb.friction_heat, scale * rel);
+  EXPECT_NEAR(la.damping_heat, lb.damping_heat, scale * rel);
+  EXPECT_NEAR(la.mindlin_work, lb.mindlin_work, scale * rel);
+  EXPECT_NEAR(a.closure_error(), b.closure_error(), scale * rel);
+  EXPECT_EQ(a.stats().particle_contacts, b.stats().particle_contacts);
+  EXPECT_EQ(a.stats().wall_contacts, b.stats().wall_contacts);
+}
+
+TEST(Threading, OneAndSeveralThreadsAgreeToRoundOff) {
+  Simulation<3> serial = dense_packing(1);
+  ASSERT_GT(serial.particles.size(), 2000u);
+  ASSERT_GT(serial.stats().particle_contacts, 10000);
+  serial.run(400);
+  for (int threads : {2, 3}) {
+    Simulation<3> parallel = dense_packing(threads);
+    parallel.run(400);
+    expect_same(serial, parallel, 1e-9);
+  }
+  // the run did something: contacts opened and heat was made
+  EXPECT_GT(serial.ledger().friction_heat + serial.ledger().damping_heat, 0.0);
+  EXPECT_GT(serial.ledger().heat_walls, 0.0);
+}
+
+TEST(Threading, AGivenThreadCountIsReproducible) {
+  Simulation<3> a = dense_packing(2), b = dense_packing(2);
+  a.run(100);
+  b.run(100);
+  expect_same(a, b, 0.0);
+}
+
+}  // namespace
