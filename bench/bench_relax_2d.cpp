@@ -6,16 +6,18 @@
 //   bench_relax_2d [--threads N] [--scheme be|bdf2] [--growth G] [--tolerance TOL]
 //                  [--solver jacobi|eigen]
 //
-// Defaults: backward Euler, growth 1.05, CG tolerance 1e-10, matrix-free Jacobi CG, all
-// cores (--threads 0); run it on an otherwise idle machine.
+// Defaults: BDF2 with 10% step growth (the accurate setting of the relaxation_explicit_vs_
+// implicit case; `--scheme be --growth 1.05` gives the solver's own defaults), CG tolerance
+// 1e-10, matrix-free Jacobi CG, all cores (--threads 0). Run it on an otherwise idle
+// machine: OpenMP threads that share cores with other busy processes stall.
+#include <omp.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
-
-#include <omp.h>
 
 #include "tdem/sim/probe.hpp"
 #include "tdem/thermal/implicit_relaxation.hpp"
@@ -44,12 +46,14 @@ int main(int argc, char** argv) {
   using namespace tdem;
   ImplicitOptions opt;
   opt.threads = 0;
+  opt.scheme = ImplicitScheme::bdf2;
+  opt.growth = 1.1;
   for (int a = 1; a + 1 < argc; a += 2) {
     const std::string key = argv[a], value = argv[a + 1];
     if (key == "--threads")
       opt.threads = std::atoi(value.c_str());
     else if (key == "--scheme")
-      opt.scheme = value == "bdf2" ? ImplicitScheme::bdf2 : ImplicitScheme::backward_euler;
+      opt.scheme = value == "be" ? ImplicitScheme::backward_euler : ImplicitScheme::bdf2;
     else if (key == "--growth")
       opt.growth = std::atof(value.c_str());
     else if (key == "--tolerance")

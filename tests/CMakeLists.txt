@@ -7,4 +7,7 @@ target_link_libraries(tdem_tests PRIVATE tdem_lib GTest::gtest_main)
 target_compile_definitions(tdem_tests PRIVATE
   TDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TDEM_BINARY="$<TARGET_FILE:tdem>")
 add_dependencies(tdem_tests tdem)
-gtest_discover_tests(tdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Tests run two at a time (ctest -j2 on two cores): one OpenMP thread each, so no test
+# waits at a barrier for a thread that lost its core. Threading tests set their own count.
+gtest_discover_tests(tdem_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
