@@ -17,7 +17,7 @@ build: configure
 	@cmake --build --preset release -j $(JOBS)
 
 run: build
-	$(BUILD_DIR)/tdem run --out runs/default --force
+	$(BUILD_DIR)/tdem study --out runs/study --force
 
 test: build
 	@ctest --preset release -j $(JOBS)

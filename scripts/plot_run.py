@@ -30,6 +30,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 
@@ -155,7 +156,9 @@ class ProbeRises:
             self.xlabel = "time since the run began, t [s]"
         self.stage = stage
         t = time[mask] - offset
-        keep = t > 0
+        # t > 0 only; the stage's first sample sits at t = 0 up to round-off of the offset
+        finite_t = t[np.isfinite(t)]
+        keep = t > (1e-9 * np.abs(finite_t).max() if len(finite_t) else 0.0)
         self.times = t[keep]
         self.rises = {}
         for name in self.names:
@@ -323,6 +326,14 @@ def figure_temperature_map(run_dir, out_dir, summary, choose=None):
     temps = np.concatenate([p[4] for p in panels])
     temps = temps[np.isfinite(temps)]
     lo, hi = (temps.min(), temps.max()) if len(temps) else (0.0, 1.0)
+    # a few hot particles (a hot spot, a heated particle that lost its contacts) would
+    # squeeze everything else into one colour: the scale ends at the 99.5th percentile
+    # and the colour bar's arrow stands for the hotter ones
+    extend = "neither"
+    if len(temps):
+        top = float(np.percentile(temps, 99.5))
+        if lo < top < hi:
+            hi, extend = top, "max"
     if hi - lo < 1e-9 * max(1.0, abs(hi)):
         lo, hi = lo - 0.5, hi + 0.5
     norm = matplotlib.colors.Normalize(vmin=lo, vmax=hi)
@@ -367,7 +378,10 @@ def figure_temperature_map(run_dir, out_dir, summary, choose=None):
     fig.suptitle(title)
     if coll is None:
         coll = matplotlib.cm.ScalarMappable(norm=norm, cmap="inferno")
-    fig.colorbar(coll, ax=axs[0].tolist(), label="temperature T [K]", shrink=0.95)
+    bar = fig.colorbar(coll, ax=axs[0].tolist(), label="temperature T [K]", shrink=0.95,
+                       extend=extend)
+    bar.formatter = matplotlib.ticker.ScalarFormatter(useOffset=False)  # 300.02, not +3e2
+    bar.update_ticks()
     save(fig, out_dir, "temperature_map.png")
     return None
 

@@ -5,8 +5,11 @@
 
 namespace tdem::app {
 
-/// `tdem run [SCENARIO.toml] --out DIR [--force]` (apps/tdem/run_command.cpp)
+/// `tdem run [SCENARIO.toml] --out DIR [--force] [--no-plots]` (apps/tdem/run_command.cpp)
 void add_run_command(CLI::App& app, int& exit_code);
+/// `tdem study [STUDY.toml] --out DIR [--force] [--no-plots] [--jobs N]`
+/// (apps/tdem/study_command.cpp)
+void add_study_command(CLI::App& app, int& exit_code);
 /// `tdem validate [--json] [--case NAME]` (apps/tdem/validate_command.cpp)
 void add_validate_command(CLI::App& app, int& exit_code);
 

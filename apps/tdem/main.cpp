@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = tdem::kExitOk;
   tdem::app::add_run_command(app, exit_code);
+  tdem::app::add_study_command(app, exit_code);
   tdem::app::add_validate_command(app, exit_code);
   try {
     app.parse(argc, argv);

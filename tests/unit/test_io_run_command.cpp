@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "test_scenario_helpers.hpp"
@@ -15,10 +16,12 @@ namespace {
 namespace fs = std::filesystem;
 using tdem::test::ScratchDir;
 
-/// Runs `tdem ARGS`, output into DIR/tdem.out; returns the exit code.
-int tdem_run(const ScratchDir& dir, const std::string& args) {
-  const std::string cmd =
-      std::string("\"") + TDEM_BINARY + "\" " + args + " >\"" + dir.file("tdem.out") + "\" 2>&1";
+/// Runs `tdem ARGS`, output into DIR/tdem.out; returns the exit code. A run is made without
+/// figures unless plots is set (they take a second or two of matplotlib each).
+int tdem_run(const ScratchDir& dir, const std::string& args, bool plots = false) {
+  const std::string extra = !plots && args.starts_with("run") ? " --no-plots" : "";
+  const std::string cmd = std::string("\"") + TDEM_BINARY + "\" " + args + extra + " >\"" +
+                          dir.file("tdem.out") + "\" 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -261,17 +264,74 @@ TEST(RunCommand, DefaultScenarioRunsFillImpactRelax) {
   ASSERT_EQ(tdem_run(dir, "run --out \"" + out + "\" --force"), 0) << output(dir);
   const auto s = read_summary(out);
   EXPECT_EQ(s["status"], "completed");
-  ASSERT_EQ(s["stages"].size(), 4u);
+  ASSERT_EQ(s["stages"].size(), 3u);
   EXPECT_EQ(s["stages"][0]["end_reason"], "quiet");
+  EXPECT_EQ(s["stages"][1]["kind"], "impact");
   EXPECT_EQ(s["stages"].back()["kind"], "relax");
   EXPECT_LT(std::abs(s["relative_closure_error"].get<double>()), 1e-3);
-  ASSERT_EQ(s["probes"].size(), 3u);
-  EXPECT_EQ(s["probes"][0]["name"], "bottom");
-  // heat from the blow crosses the compact: the bottom probe warms, on a log law
+  // the punch compacts the bed and stays where it turned
+  EXPECT_GT(s["solid_fraction"].get<double>(),
+            s["stages"][0]["solid_fraction"].get<double>() + 0.02);
+  ASSERT_EQ(s["probes"].size(), 4u);
+  EXPECT_EQ(s["probes"][0]["name"], "y03mm");
+  // heat from the blow crosses the compact: the bottom probe warms, on a log law over its rise
   EXPECT_GT(s["probes"][0]["final_rise"].get<double>(), 0.0);
-  EXPECT_GT(s["probes"][0]["R2"].get<double>(), 0.8);
+  EXPECT_GT(s["probes"][0]["R2"].get<double>(), 0.9);
   EXPECT_GT(s["probes"][0]["t_half_s"].get<double>(), 0.0);
-  EXPECT_TRUE(fs::exists(fs::path(out) / "probes.csv"));
+  EXPECT_TRUE(s["effective_conductivity"]["measured"].get<bool>());
+  EXPECT_GT(s["effective_conductivity"]["diffusivity"].get<double>(), 0.0);
+  for (const char* f : {"probes.csv", "energy.csv", "particles.pvd", "walls.pvd",
+                        "snapshot_000000.vtu", "walls_000000.vtu"})
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  const std::string resolved =
+      tdem::test::read_text((fs::path(out) / "scenario.resolved.toml").string());
+  EXPECT_NE(resolved.find("hold_hammer = true"), std::string::npos);
+  EXPECT_NE(resolved.find("fit_window = \"rise\""), std::string::npos);
+}
+
+TEST(RunCommand, VtkSnapshotsBesideTheCsvOnesAndForceCleansThemUp) {
+  ScratchDir dir;
+  const std::string scenario = dir.write("stages.toml", kTinyStages2D);
+  const std::string out = dir.file("run");
+  ASSERT_EQ(tdem_run(dir, "run \"" + scenario + "\" --out \"" + out + "\""), 0) << output(dir);
+  const auto s = read_summary(out);
+  ASSERT_GT(s["snapshots"].size(), 3u);
+  for (const auto& snap : s["snapshots"]) {
+    const std::string csv = snap["file"], vtu = snap["vtu"];
+    EXPECT_EQ(csv.substr(0, csv.size() - 4), vtu.substr(0, vtu.size() - 4));
+    EXPECT_TRUE(fs::exists(fs::path(out) / vtu)) << vtu;
+  }
+  const std::string pvd = tdem::test::read_text((fs::path(out) / "particles.pvd").string());
+  EXPECT_EQ(std::count(pvd.begin(), pvd.end(), '\n') > 3, true);
+  EXPECT_NE(pvd.find("snapshot_000000.vtu"), std::string::npos);
+  const std::string vtu = tdem::test::read_text((fs::path(out) / "snapshot_000001.vtu").string());
+  for (const char* array : {"\"radius\"", "\"velocity\"", "\"temperature\"", "\"heat_rate\""})
+    EXPECT_NE(vtu.find(array), std::string::npos) << array;
+  // the relax stage writes snapshots on its log time grid (one per decade by default)
+  long relax_snaps = 0;
+  const double relax_start = s["stages"][2]["start_time"].get<double>();
+  for (const auto& snap : s["snapshots"]) relax_snaps += snap["time"].get<double>() > relax_start;
+  EXPECT_GE(relax_snaps, 3);
+
+  // a stale figure and extra snapshots from an earlier run are removed by --force
+  fs::create_directories(fs::path(out) / "figures");
+  { std::ofstream(fs::path(out) / "figures" / "energy.png") << "x"; }
+  { std::ofstream(fs::path(out) / "snapshot_000999.vtu") << "x"; }
+  { std::ofstream(fs::path(out) / "walls_000999.vtu") << "x"; }
+  { std::ofstream(fs::path(out) / "notes.txt") << "mine"; }
+  std::string text = kTinyStages2D;
+  text.replace(text.find("progress_interval = 0"), 21, "progress_interval = 0\nvtk = false");
+  ASSERT_EQ(tdem_run(dir, "run \"" + dir.write("novtk.toml", text) + "\" --out \"" + out +
+                              "\" --force"),
+            0)
+      << output(dir);
+  EXPECT_FALSE(fs::exists(fs::path(out) / "snapshot_000999.vtu"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "walls_000999.vtu"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "particles.pvd"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "snapshot_000000.vtu"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "figures"));
+  EXPECT_TRUE(fs::exists(fs::path(out) / "notes.txt"));
+  EXPECT_TRUE(fs::exists(fs::path(out) / "snapshot_000000.csv"));
 }
 
 }  // namespace

@@ -24,14 +24,21 @@ std::string example(const std::string& name) {
 TEST(ScenarioLoader, AcceptsTheEmbeddedDefault) {
   const Scenario s = load_scenario_text(default_scenario_toml(), "<default>", ".");
   EXPECT_EQ(s.config.dimension(), 2);
-  EXPECT_EQ(s.particles.size(), 300u);
+  EXPECT_EQ(s.particles.size(), 800u);
   EXPECT_EQ(s.config.walls.size(), 4u);
   EXPECT_TRUE(s.config.thermal.enabled);
+  EXPECT_EQ(s.config.simulation.mass_model_2d, tdem::MassModel2D::cylinder);
   ASSERT_TRUE(s.config.stages_given);
-  ASSERT_EQ(s.config.stages.size(), 4u);
+  ASSERT_EQ(s.config.stages.size(), 3u);
   EXPECT_EQ(s.config.stages.front().kind, tdem::StageKind::fill);
+  ASSERT_EQ(s.config.stage_contact.size(), 3u);
+  ASSERT_TRUE(s.config.stage_contact[0].friction);  // a frictionless (dense) fill
+  EXPECT_EQ(*s.config.stage_contact[0].friction, 0.0);
+  EXPECT_EQ(s.config.stages[1].kind, tdem::StageKind::impact);
+  EXPECT_TRUE(s.config.stages[1].hold_hammer);
   EXPECT_EQ(s.config.stages.back().kind, tdem::StageKind::relax);
-  EXPECT_EQ(s.config.probes.size(), 3u);
+  EXPECT_EQ(s.config.probes.size(), 4u);
+  EXPECT_TRUE(s.config.output.fit_rise);
 }
 
 TEST(ScenarioLoader, AcceptsEveryExample) {

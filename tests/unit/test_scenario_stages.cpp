@@ -35,6 +35,8 @@ mode = "grow"
 target_solid_fraction = 0.6
 growth_rate = 5.0
 measure_box = [0.0, 0.0, 0.01, 0.004]
+friction = 0.0
+rolling_friction = 0.2
 
 [[stage]]
 type = "fill"
@@ -50,6 +52,7 @@ hammer = "punch"
 hammer_mass = 0.25
 hammer_speed = 8.0
 hammer_gap = 1e-4
+hold_hammer = true
 
 [[stage]]
 type = "run"
@@ -116,6 +119,12 @@ TEST(ScenarioStages, EveryStageKeyIsRead) {
   EXPECT_DOUBLE_EQ(st[2].hammer_speed, 8.0);
   EXPECT_DOUBLE_EQ(st[2].hammer_gap, 1e-4);
   EXPECT_DOUBLE_EQ(st[2].quiet_speed, 0.02);
+  EXPECT_TRUE(st[2].hold_hammer);
+  ASSERT_EQ(s.config.stage_contact.size(), st.size());
+  EXPECT_DOUBLE_EQ(s.config.stage_contact[0].friction.value(), 0.0);
+  EXPECT_DOUBLE_EQ(s.config.stage_contact[0].rolling_friction.value(), 0.2);
+  EXPECT_FALSE(s.config.stage_contact[1].any());
+  EXPECT_FALSE(s.config.stage_contact[2].any());
   EXPECT_EQ(st[3].kind, StageKind::run);
   EXPECT_EQ(st[3].name, "run");
   EXPECT_EQ(st[4].kind, StageKind::relax);
@@ -149,6 +158,35 @@ TEST(ScenarioStages, ResolvedFileLoadsBackTheSame) {
   ASSERT_EQ(b.config.stages.size(), a.config.stages.size());
   EXPECT_EQ(b.config.stages[1].name, "fill");
   EXPECT_EQ(b.config.probes[1].name, "probe1");
+  EXPECT_TRUE(b.config.stages[2].hold_hammer);
+  EXPECT_DOUBLE_EQ(b.config.stage_contact[0].rolling_friction.value(), 0.2);
+  EXPECT_NE(text.find("hold_hammer = true"), std::string::npos);
+}
+
+TEST(ScenarioStages, FitOverEachProbesRiseAndRelaxSnapshots) {
+  const std::string text = kScene +
+                           "[[stage]]\ntype = \"relax\"\nduration = 10\n"
+                           "[output]\nfit_window = \"rise\"\nfit_rise_fractions = [0.2, 0.8]\n"
+                           "relax_snapshots_per_decade = 2\nvtk = false\n";
+  const Scenario a = load_scenario_text(text, "rise.toml", ".");
+  EXPECT_TRUE(a.config.output.fit_rise);
+  EXPECT_FALSE(a.config.output.fit_window);
+  EXPECT_DOUBLE_EQ(a.config.output.fit_rise_fractions[0], 0.2);
+  EXPECT_DOUBLE_EQ(a.config.output.fit_rise_fractions[1], 0.8);
+  EXPECT_DOUBLE_EQ(a.config.output.relax_snapshots_per_decade, 2.0);
+  EXPECT_FALSE(a.config.output.vtk);
+  const std::string resolved = resolved_scenario_toml(a.config);
+  const Scenario b = load_scenario_text(resolved, "resolved.toml", ".");
+  EXPECT_TRUE(b.config.output.fit_rise);
+  EXPECT_DOUBLE_EQ(b.config.output.fit_rise_fractions[1], 0.8);
+  EXPECT_FALSE(b.config.output.vtk);
+  EXPECT_EQ(resolved_scenario_toml(b.config), resolved);
+  // defaults: VTK on, one relax snapshot per decade
+  const Scenario c = load_scenario_text(kScene + "[[stage]]\ntype = \"relax\"\nduration = 10\n",
+                                        "plain.toml", ".");
+  EXPECT_TRUE(c.config.output.vtk);
+  EXPECT_DOUBLE_EQ(c.config.output.relax_snapshots_per_decade, 1.0);
+  EXPECT_FALSE(c.config.output.fit_rise);
 }
 
 TEST(ScenarioStages, WithoutStagesOneRunStageOfTheDuration) {
@@ -239,6 +277,25 @@ std::vector<BadStage> bad_stages() {
        "output.fit_window", "the last relax stage (\"relax\", line"},
       {"FitWindowReversed", relax + "[output]\nfit_window = [2, 1]  # <-\n", "output.fit_window",
        "expected t0 < t1"},
+      {"FitWindowWord", relax + "[output]\nfit_window = \"peak\"  # <-\n", "output.fit_window",
+       "expected one of \"rise\""},
+      {"RiseFractionsWithoutRise", relax + "[output]\nfit_rise_fractions = [0.1, 0.9]  # <-\n",
+       "output.fit_rise_fractions", "only used with fit_window = \"rise\""},
+      {"RiseFractionsReversed",
+       relax + "[output]\nfit_window = \"rise\"\nfit_rise_fractions = [0.9, 0.1]  # <-\n",
+       "output.fit_rise_fractions", "0 < lo < hi < 1"},
+      {"FrictionInImpact",
+       "[[stage]]\ntype = \"impact\"\nhammer = \"punch\"\nhammer_mass = 1\nhammer_speed = 1\n"
+       "friction = 0.1  # <-\n",
+       "stage.friction", "only used in stages of type \"fill\", not \"impact\""},
+      {"HoldInFill", "[[stage]]\ntype = \"fill\"\nhold_hammer = true  # <-\n",
+       "stage.hold_hammer", "only used in stages of type \"impact\", not \"fill\""},
+      {"HoldNotBool",
+       "[[stage]]\ntype = \"impact\"\nhammer = \"punch\"\nhammer_mass = 1\nhammer_speed = 1\n"
+       "hold_hammer = 1  # <-\n",
+       "stage.hold_hammer", "expected true or false"},
+      {"NegativeFillFriction", "[[stage]]\ntype = \"fill\"\nfriction = -0.5  # <-\n",
+       "stage.friction", "expected mu >= 0"},
   };
 }
 

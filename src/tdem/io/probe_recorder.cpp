@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -11,6 +12,8 @@ namespace tdem::io {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// below this fraction of its largest excursion, a probe's final change counts as none
+constexpr double kMinNetChange = 0.1;
 
 template <int D>
 Vec<D> to_vec(const std::array<double, 3>& a) {
@@ -79,6 +82,45 @@ std::string ProbeRecorder::csv() const {
 }
 
 std::vector<ProbeSummary> ProbeRecorder::analyse(int stage, double t0, double t1) const {
+  return analyse_impl(stage, t0, t1, nullptr);
+}
+
+std::vector<ProbeSummary> ProbeRecorder::analyse_rise(int stage,
+                                                      std::array<double, 2> fractions) const {
+  return analyse_impl(stage, kNaN, kNaN, &fractions);
+}
+
+namespace {
+
+/// The rising part of a series (see analyse_rise) [s]; NaN when it has none.
+std::array<double, 2> rise_window(const std::vector<double>& t, const std::vector<double>& rise,
+                                  const std::array<double, 2>& fractions) {
+  std::array<double, 2> w{kNaN, kNaN};
+  if (rise.empty() || !(std::abs(rise.back()) > 0.0)) return w;
+  const double final = rise.back();
+  std::size_t hi = rise.size();
+  for (std::size_t k = 0; k < rise.size(); ++k)
+    if (rise[k] / final >= fractions[1]) {
+      hi = k;
+      break;
+    }
+  if (hi == rise.size()) return w;
+  for (std::size_t k = hi + 1; k-- > 0;)
+    if (rise[k] / final <= fractions[0]) {
+      // the fit needs t > 0: a window that opens at the stage's first sample (t = 0)
+      // opens at the next one
+      std::size_t a = k;
+      while (a < hi && !(t[a] > 0.0)) ++a;
+      w = {t[a], t[hi]};
+      return w;
+    }
+  return w;
+}
+
+}  // namespace
+
+std::vector<ProbeSummary> ProbeRecorder::analyse_impl(int stage, double t0, double t1,
+                                                      const std::array<double, 2>* rise_fr) const {
   std::vector<ProbeSummary> out;
   const int member_stage = stage >= 0 ? stage : static_cast<int>(m_members.size()) - 1;
   for (std::size_t k = 0; k < m_specs.size(); ++k) {
@@ -109,8 +151,22 @@ std::vector<ProbeSummary> ProbeRecorder::analyse(int stage, double t0, double t1
       rise.push_back(v - base);
     }
     ps.initial_temperature = base;
-    ps.fit = fit_log_law(t, rise, t0, t1);
+    if (rise_fr) {
+      const std::array<double, 2> w = rise_window(t, rise, *rise_fr);
+      ps.fit_t0 = w[0];
+      ps.fit_t1 = w[1];
+    }
+    ps.fit = std::isnan(ps.fit_t0) ? LogFit{kNaN, kNaN, kNaN, 0}
+                                   : fit_log_law(t, rise, ps.fit_t0, ps.fit_t1);
     ps.t_half = time_to_half_rise(t, rise);
+    // a probe that ends about where it began (heat passed through it) has no rise to
+    // halve: its final change is under kMinNetChange of its largest excursion
+    double excursion = 0.0;
+    for (double r : rise) excursion = std::max(excursion, std::abs(r));
+    if (!rise.empty() && std::abs(rise.back()) < kMinNetChange * excursion) {
+      ps.t_half = kNaN;
+      if (rise_fr) ps.fit = LogFit{kNaN, kNaN, kNaN, 0};
+    }
     ps.final_rise = rise.empty() ? kNaN : rise.back();
     out.push_back(std::move(ps));
   }

@@ -54,8 +54,13 @@ class ProbeRecorder {
   /// Fits dT = A ln t + B to each probe. stage >= 0: the rows of that stage, t = time since
   /// it began, dT = rise since its first row; stage < 0: every row, t = time since the run
   /// began, dT = rise since the first row. The window [t0, t1] is in that t [s]; t = 0 and
-  /// NaN rows are left out.
+  /// NaN rows are left out. A probe whose final change is under a tenth of its largest
+  /// excursion (heat passed through it and left) has t_half NaN.
   std::vector<ProbeSummary> analyse(int stage, double t0, double t1) const;
+  /// The same with each probe's own window: its rising part, from the last sample at which
+  /// its change is at most fractions[0] of the final change to the first at which it has
+  /// reached fractions[1] of it (both within the series). No such part: A, B, R^2 NaN.
+  std::vector<ProbeSummary> analyse_rise(int stage, std::array<double, 2> fractions) const;
 
  private:
   std::vector<ProbeSpec> m_specs;
@@ -66,6 +71,10 @@ class ProbeRecorder {
   std::vector<double> m_time, m_stage_time;                  // per row [s]
   std::vector<std::vector<double>> m_values;                 // per probe, per row [K]
   std::vector<double> m_scratch;                             // effective temperatures [K]
+
+  /// analyse() with either a fixed window or (rise) each probe's rising part.
+  std::vector<ProbeSummary> analyse_impl(int stage, double t0, double t1,
+                                         const std::array<double, 2>* rise) const;
 };
 
 }  // namespace tdem::io

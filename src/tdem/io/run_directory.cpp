@@ -12,11 +12,27 @@ namespace tdem::io {
 namespace fs = std::filesystem;
 
 bool is_run_output_name(const std::string& f) {
-  for (const char* name :
-       {"energy.csv", "probes.csv", "run.log", "summary.json", "scenario.resolved.toml"})
+  for (const char* name : {"energy.csv", "probes.csv", "run.log", "summary.json",
+                           "scenario.resolved.toml", "particles.pvd", "walls.pvd", "plots.log"})
     if (f == name) return true;
-  if (f.starts_with("snapshot_") && f.ends_with(".csv")) return true;
+  if (f.starts_with("snapshot_") && (f.ends_with(".csv") || f.ends_with(".vtu"))) return true;
+  if (f.starts_with("walls_") && f.ends_with(".vtu")) return true;
   return f.starts_with(".") && f.ends_with(".tmp");
+}
+
+bool is_figure_name(const std::string& f) {
+  for (const char* name : {"probe_temperatures.png", "temperature_map.png", "energy.png",
+                           "systems_side_by_side.png"})
+    if (f == name) return true;
+  return f.starts_with(".") && f.ends_with(".tmp");
+}
+
+void remove_outputs(const fs::path& dir, bool (*is_output)(const std::string&)) {
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_regular_file() && is_output(e.path().filename().string())) stale.push_back(e.path());
+  for (const auto& p : stale) fs::remove(p, ec);
 }
 
 void RunDirectory::check(const std::string& dir, bool force) {
@@ -39,11 +55,12 @@ RunDirectory RunDirectory::create(const std::string& dir, bool force) {
   if (ec || !fs::is_directory(dir))
     throw InputError(dir, 0, "--out", "cannot create the folder: " + ec.message());
   if (force) {
-    std::vector<fs::path> stale;
-    for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.is_regular_file() && is_run_output_name(e.path().filename().string()))
-        stale.push_back(e.path());
-    for (const auto& p : stale) fs::remove(p, ec);
+    remove_outputs(dir, is_run_output_name);
+    const fs::path figures = fs::path(dir) / "figures";
+    if (fs::is_directory(figures, ec)) {
+      remove_outputs(figures, is_figure_name);
+      fs::remove(figures, ec);  // only when it is now empty
+    }
   }
   return RunDirectory(fs::path(dir));
 }

@@ -15,8 +15,10 @@ class RunDirectory {
   static void check(const std::string& dir, bool force);
 
   /// Creates the folder (with parents). With force, removes the files an earlier run of
-  /// tdem wrote there (snapshots, energy.csv, probes.csv, run.log, summary.json,
-  /// scenario.resolved.toml, leftover .*.tmp) and leaves anything else alone.
+  /// tdem wrote there (is_run_output_name: CSV and VTK snapshots, particles.pvd, walls.pvd,
+  /// energy.csv, probes.csv, run.log, plots.log, summary.json, scenario.resolved.toml,
+  /// leftover .*.tmp; and the figures in figures/, is_figure_name, that folder too when
+  /// that empties it) and leaves anything else alone.
   static RunDirectory create(const std::string& dir, bool force);
 
   const std::filesystem::path& path() const { return m_path; }
@@ -34,5 +36,11 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
 
 /// True for the names of files that `tdem run` writes.
 bool is_run_output_name(const std::string& filename);
+
+/// True for the names of the PNG figures the plot scripts write (figures/).
+bool is_figure_name(const std::string& filename);
+
+/// Removes the regular files in dir whose names is_output accepts (not recursive).
+void remove_outputs(const std::filesystem::path& dir, bool (*is_output)(const std::string&));
 
 }  // namespace tdem::io

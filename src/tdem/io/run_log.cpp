@@ -4,18 +4,35 @@
 
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <ostream>
 
 namespace tdem::io {
 
+namespace {
+std::mutex& output_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
+
+void locked_write(std::ostream& to, const std::string& text) {
+  const std::lock_guard<std::mutex> lock(output_mutex());
+  to << text << std::flush;
+}
+
+void RunLog::print(const std::string& text, std::ostream* to) const {
+  if (to) locked_write(*to, m_prefix + text + "\n");
+}
+
 void RunLog::line(const std::string& text) {
   m_text += text + "\n";
-  if (m_echo) *m_echo << text << "\n" << std::flush;
+  print(text, m_echo);
 }
 
 void RunLog::line(const std::string& text, std::ostream& to) {
   m_text += text + "\n";
-  to << text << "\n" << std::flush;
+  print(text, &to);
 }
 
 std::string format_duration(double s) {
@@ -87,12 +104,12 @@ void ProgressMeter::report(double time, double stage_time, long steps, double do
   const std::size_t width = line.size();
   if (width < m_width) line.append(m_width - width, ' ');
   m_width = width;
-  m_to << '\r' << line << std::flush;
+  locked_write(m_to, "\r" + m_log.prefix() + line);
 }
 
 void ProgressMeter::clear() {
   if (!m_terminal || m_width == 0) return;
-  m_to << '\r' << std::string(m_width, ' ') << '\r' << std::flush;
+  locked_write(m_to, "\r" + std::string(m_width + m_log.prefix().size(), ' ') + "\r");
   m_width = 0;
 }
 

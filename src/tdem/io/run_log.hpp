@@ -7,20 +7,32 @@
 
 namespace tdem::io {
 
+/// Several runs may print at once (a study runs its systems in parallel): every print of a
+/// RunLog or a ProgressMeter holds one process-wide lock, so lines never interleave, and a
+/// log's prefix ("[A] ") tells them apart. The prefix goes to the screen only, not into
+/// text().
 class RunLog {
  public:
   /// echo: where lines are printed as they come (stdout or stderr); nullptr = silent
-  explicit RunLog(std::ostream* echo) : m_echo(echo) {}
+  explicit RunLog(std::ostream* echo, std::string prefix = {})
+      : m_echo(echo), m_prefix(std::move(prefix)) {}
   /// Prints and records one line (no newline needed).
   void line(const std::string& text);
   /// Prints to another stream, still recorded (progress to stderr).
   void line(const std::string& text, std::ostream& to);
+  /// Prints to a stream without recording it (nullptr: nowhere).
+  void print(const std::string& text, std::ostream* to) const;
   const std::string& text() const { return m_text; }
+  const std::string& prefix() const { return m_prefix; }
 
  private:
   std::ostream* m_echo;
+  std::string m_prefix;
   std::string m_text;
 };
+
+/// Writes text to a stream under the process-wide output lock.
+void locked_write(std::ostream& to, const std::string& text);
 
 /// Human-readable elapsed time: "850 ms", "12.3 s", "4 min 05 s", "2 h 03 min".
 std::string format_duration(double seconds);

@@ -45,7 +45,9 @@ RunObserver<D>::RunObserver(const RunDirectory& dir, RunLog& log, RunSummary& su
       m_summary(summary),
       m_probes(probes),
       m_schedule(std::move(schedule)),
-      m_progress(log, std::cerr, m_schedule.progress_interval, m_schedule.terminal) {}
+      m_progress(log, std::cerr, m_schedule.progress_interval, m_schedule.terminal) {
+  if (m_schedule.vtk) m_vtk.emplace(m_dir.path());
+}
 
 template <int D>
 void RunObserver<D>::say(const std::string& line, bool to_stderr) {
@@ -58,6 +60,11 @@ void RunObserver<D>::say(const std::string& line, bool to_stderr) {
 
 template <int D>
 void RunObserver<D>::start(const Simulation<D>& sim) {
+  if (m_vtk) {
+    std::vector<std::string> names;
+    for (int k = 0; k < sim.materials.size(); ++k) names.push_back(sim.materials[k].name);
+    m_vtk->set_material_names(std::move(names));
+  }
   track_temperature(sim);
   sample_energy(sim, true);
   write_snapshot(sim);
@@ -84,6 +91,7 @@ void RunObserver<D>::stage_begin(const StageConfig& stage, const Simulation<D>& 
   m_next_energy = m_stage_start + m_energy_every;
   m_next_probe = m_stage_start + m_probe_every;
   m_relax_samples = m_relax_grid = 0;
+  m_next_relax_snapshot = 0.0;
   if (stage.kind == StageKind::relax) {
     m_last_relax = m_stage_index;
     m_last_relax_duration = stage.duration;
@@ -140,7 +148,13 @@ void RunObserver<D>::relax_sample(const StageConfig& stage, const Simulation<D>&
   ++m_relax_samples;
   sample_energy(sim, true);
   if (m_probes.size() > 0) sample_probes(sim, stage_time);
-  // no scheduled snapshots here: the positions are frozen (one comes at the stage end)
+  // snapshots on a log grid of stage time (the positions are frozen; heat moves)
+  const double per_decade = m_schedule.relax_snapshots_per_decade;
+  if (per_decade > 0.0 && stage_time >= m_next_relax_snapshot && stage_time < stage.duration) {
+    write_snapshot(sim);
+    const double k = std::floor(per_decade * std::log10(stage_time) + 1e-9) + 1.0;
+    m_next_relax_snapshot = std::pow(10.0, k / per_decade);
+  }
   if (m_progress.due())
     report(stage, sim,
            m_relax_grid > 0 ? std::min(1.0, static_cast<double>(m_relax_samples) / m_relax_grid)
@@ -161,6 +175,7 @@ void RunObserver<D>::stage_end(const StageConfig& stage, const Simulation<D>& si
   st.coordination = coordination_number(sim);
   st.peak_overlap_ratio = std::max(m_peak_overlap, sim.stats().max_overlap_ratio);
   st.wall_clock = m_progress.elapsed() - m_stage_wall;
+  temperature_stats(sim, st);
   m_summary.stages.push_back(st);
   std::string line = fmt::format(
       "stage {} ended at t = {:.6g} s ({}): {} {} in {}; friction heat {:.4g} J, damping heat "
@@ -199,6 +214,7 @@ void RunObserver<D>::abort_stage(const Simulation<D>& sim, const std::string& re
   st.coordination = coordination_number(sim);
   st.peak_overlap_ratio = m_peak_overlap;
   st.wall_clock = m_progress.elapsed() - m_stage_wall;
+  temperature_stats(sim, st);
   m_summary.stages.push_back(st);
   m_stage = nullptr;
 }
@@ -244,7 +260,9 @@ void RunObserver<D>::write_snapshot(const Simulation<D>& sim) {
   if (same_state(sim.step_count(), sim.time(), m_snapshot_step, m_snapshot_time)) return;
   const std::string name = snapshot_name(static_cast<long>(m_summary.snapshots.size()));
   m_dir.write_file(name, snapshot_csv<D>(sim));
-  m_summary.snapshots.push_back({name, sim.step_count(), sim.time()});
+  std::string vtu;
+  if (m_vtk) vtu = m_vtk->write(sim.time(), sim.particles, sim.walls);
+  m_summary.snapshots.push_back({name, sim.step_count(), sim.time(), vtu});
   m_snapshot_step = sim.step_count();
   m_snapshot_time = sim.time();
   m_dir.write_file("energy.csv", m_energy.text());
@@ -258,6 +276,23 @@ void RunObserver<D>::track_temperature(const Simulation<D>& sim) {
       m_peak_temperature = t;
       m_peak_time = sim.time();
     }
+}
+
+template <int D>
+void RunObserver<D>::temperature_stats(const Simulation<D>& sim, StageSummary& st) {
+  const EnergyLedger e = sim.ledger();
+  st.elastic = e.elastic;
+  st.dissipated = e.dissipated;
+  effective_temperatures(sim.particles, m_scratch);
+  if (m_scratch.empty()) return;
+  double sum = 0.0, capacity = 0.0, top = m_scratch.front();
+  for (std::size_t i = 0; i < m_scratch.size(); ++i) {
+    sum += sim.particles.heat_capacity[i] * m_scratch[i];
+    capacity += sim.particles.heat_capacity[i];
+    top = std::max(top, m_scratch[i]);
+  }
+  st.mean_temperature = capacity > 0.0 ? sum / capacity : 0.0;
+  st.max_temperature = top;
 }
 
 template <int D>

@@ -6,12 +6,14 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tdem/io/energy_csv.hpp"
 #include "tdem/io/probe_recorder.hpp"
 #include "tdem/io/run_directory.hpp"
 #include "tdem/io/run_log.hpp"
 #include "tdem/io/run_summary.hpp"
+#include "tdem/io/vtk_writer.hpp"
 #include "tdem/sim/stage_runner.hpp"
 
 namespace tdem::io {
@@ -20,6 +22,9 @@ namespace tdem::io {
 struct RunSchedule {
   /// coupled stages [s of simulated time]; 0 = only at the start and at each stage end
   double snapshot_interval = 0.0;
+  bool vtk = false;                ///< VTK snapshots (.vtu, particles.pvd, walls.pvd) too
+  /// relax stages: snapshots at stage times 10^(k / n), n per decade (0 = at the end only)
+  double relax_snapshots_per_decade = 0.0;
   double energy_interval = 0.0;    ///< coupled stages [s]; 0 = automatic per stage
   double probe_interval = 0.0;     ///< coupled stages [s]; 0 = automatic per stage
   double progress_interval = 2.0;  ///< [s wall clock]; 0 = no progress reports
@@ -74,6 +79,8 @@ class RunObserver final : public StageObserver<D> {
   void maybe_snapshot(const Simulation<D>& sim);
   void write_snapshot(const Simulation<D>& sim);
   void track_temperature(const Simulation<D>& sim);
+  /// Mean and largest particle temperature now [K].
+  void temperature_stats(const Simulation<D>& sim, StageSummary& st);
   void report(const StageConfig& stage, const Simulation<D>& sim, double done);
   void write_tables() const;
 
@@ -84,6 +91,7 @@ class RunObserver final : public StageObserver<D> {
   RunSchedule m_schedule;
   EnergyCsv m_energy;
   ProgressMeter m_progress;
+  std::optional<VtkSeriesWriter> m_vtk;
   std::vector<double> m_scratch;
   // the stage under way
   const StageConfig* m_stage = nullptr;
@@ -95,6 +103,7 @@ class RunObserver final : public StageObserver<D> {
   double m_energy_every = 0.0, m_next_energy = 0.0;
   double m_probe_every = 0.0, m_next_probe = 0.0;
   long m_relax_samples = 0, m_relax_grid = 0;
+  double m_next_relax_snapshot = 0.0;  // stage time of the next relax snapshot [s]
   int m_last_relax = -1;
   double m_last_relax_duration = 0.0;
   // schedules and de-duplication

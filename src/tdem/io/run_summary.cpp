@@ -53,6 +53,10 @@ nlohmann::ordered_json stage_json(const StageSummary& st) {
           {"solid_fraction", number(st.solid_fraction)},
           {"coordination", number(st.coordination)},
           {"peak_overlap_ratio", number(st.peak_overlap_ratio)},
+          {"elastic", number(st.elastic)},
+          {"dissipated", number(st.dissipated)},
+          {"mean_temperature", number(st.mean_temperature)},
+          {"max_temperature", number(st.max_temperature)},
           {"wall_clock", number(st.wall_clock)}};
 }
 
@@ -111,6 +115,22 @@ std::string summary_json(const RunSummary& s) {
                          {"total", number(s.ledger.friction_heat + s.ledger.damping_heat)}};
   j["solid_fraction"] = number(s.solid_fraction);
   j["coordination"] = number(s.coordination);
+  j["heat_capacity"] = number(s.heat_capacity);
+  j["mass"] = number(s.mass);
+  {
+    const ConductivitySummary& c = s.conductivity;
+    nlohmann::ordered_json k;
+    k["measured"] = c.measured;
+    if (!c.note.empty()) k["note"] = c.note;
+    k["axis"] = c.axis;
+    k["conductivity"] = number(c.conductivity);
+    k["unit"] = s.dimension == 2 ? "W/K (2D: per unit depth)" : "W/(m K)";
+    k["heat_capacity_density"] = number(c.heat_capacity_density);
+    k["diffusivity"] = number(c.diffusivity);
+    k["length"] = number(c.length);
+    k["cross_section"] = number(c.cross_section);
+    j["effective_conductivity"] = k;
+  }
   j["temperature"] = {{"peak", number(s.temperature.peak)},
                       {"peak_time", number(s.temperature.peak_time)},
                       {"mean", number(s.temperature.mean)},
@@ -131,7 +151,8 @@ std::string summary_json(const RunSummary& s) {
   j["probes"] = probes;
   nlohmann::ordered_json snaps = nlohmann::ordered_json::array();
   for (const auto& r : s.snapshots)
-    snaps.push_back({{"file", r.file}, {"step", r.step}, {"time", number(r.time)}});
+    snaps.push_back(
+        {{"file", r.file}, {"step", r.step}, {"time", number(r.time)}, {"vtu", r.vtu}});
   j["snapshots"] = snaps;
   j["wall_clock"] = number(s.wall_clock);
   return j.dump(2) + "\n";

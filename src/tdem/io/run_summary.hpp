@@ -17,9 +17,10 @@ struct WallSummary {
 };
 
 struct SnapshotRecord {
-  std::string file;
+  std::string file;   ///< the CSV snapshot
   long step = 0;
   double time = 0.0;  ///< [s]
+  std::string vtu;    ///< the VTK snapshot of the same moment (empty: none)
 };
 
 /// "fill", "impact", "relax" or "run".
@@ -32,6 +33,10 @@ struct StageSummary {
   double coordination = 0.0;        ///< 2 particle contacts / free particles at the end [-]
   double peak_overlap_ratio = 0.0;  ///< largest max delta / R_min over the stage's steps [-]
   double wall_clock = 0.0;          ///< [s]
+  double elastic = 0.0;             ///< stored elastic energy at the end [J]
+  double dissipated = 0.0;          ///< ledger "dissipated" at the end (damping, caught hammer) [J]
+  double mean_temperature = 0.0;    ///< heat-capacity-weighted mean temperature at the end [K]
+  double max_temperature = 0.0;     ///< largest particle temperature at the end [K]
 };
 
 /// One probe and its log-law fit dT = A ln t + B (MODEL.md §6).
@@ -53,6 +58,20 @@ struct TemperatureSummary {
   double peak = 0.0;                        ///< highest particle temperature seen at any sample
   double peak_time = 0.0;                   ///< when [s]
   double mean = 0.0, min = 0.0, max = 0.0;  ///< at the end
+};
+
+/// The effective conductivity of the final contact network along the vertical axis (y in
+/// 2D, z in 3D), from a steady flux run between its bottom and top slabs
+/// (tdem::effective_conductivity), and the diffusivity it implies.
+struct ConductivitySummary {
+  bool measured = false;
+  std::string note;           ///< why not measured, when not
+  int axis = 1;               ///< 0 x, 1 y, 2 z
+  double conductivity = 0.0;  ///< k_e: 3D [W/(m K)], 2D per unit depth [W/K]
+  double heat_capacity_density = 0.0;  ///< sum m c / volume (2D: area) of the measuring box
+  double diffusivity = 0.0;   ///< D_e = k_e / (heat capacity density) [m^2/s]
+  double length = 0.0;        ///< between the two slabs [m]
+  double cross_section = 0.0; ///< 3D [m^2], 2D [m]
 };
 
 struct RunSummary {
@@ -83,6 +102,9 @@ struct RunSummary {
   std::vector<StageSummary> stages;
   double solid_fraction = 0.0;  ///< at the end [-]
   double coordination = 0.0;    ///< mean coordination number at the end [-]
+  double heat_capacity = 0.0;   ///< sum of the particles' m c [J/K]
+  double mass = 0.0;            ///< sum of the particles' masses [kg]
+  ConductivitySummary conductivity;
   TemperatureSummary temperature;
   std::vector<ProbeSummary> probes;
   std::vector<SnapshotRecord> snapshots;

@@ -125,12 +125,32 @@ struct ProbeConfig {
 
 struct OutputConfig {
   double snapshot_interval = 0.0;  ///< [s]; 0 = first, stage ends and last only
+  bool vtk = true;                 ///< VTK snapshots (.vtu + .pvd) beside the CSV ones
   double energy_interval = 0.0;    ///< [s]; 0 = automatic per stage (docs/INPUT.md)
   double progress_interval = 2.0;  ///< wall-clock [s]; 0 = no progress lines
   double probe_interval = 0.0;     ///< coupled-stage probe sampling [s]; 0 = automatic
   /// relaxation-stage window of the log fit [s since the stage began]; unset = last two
   /// decades of the last relax stage
   std::optional<std::array<double, 2>> fit_window;
+  /// fit_window = "rise": each probe's own window, from the last time its change is at
+  /// most fit_rise_fractions[0] of its final change to the first time it reaches
+  /// fit_rise_fractions[1] of it (the rising part of its curve)
+  bool fit_rise = false;
+  std::array<double, 2> fit_rise_fractions{0.1, 0.9};
+  /// relax stages: snapshots on a logarithmic grid of stage time, this many per decade
+  /// (0 = only at the stage end)
+  double relax_snapshots_per_decade = 1.0;
+};
+
+/// Contact friction that applies during one fill stage only: a packing-preparation device
+/// (a frictionless fill packs densely, a rough one loosely). Every particle material, every
+/// material pair and every wall contact uses it while the stage runs; the materials' own
+/// values return when it ends.
+struct StageContactOverride {
+  std::optional<double> friction;          ///< mu during the stage [-]
+  std::optional<double> rolling_friction;  ///< mu_r during the stage [-]; > 0 switches
+                                           ///< rolling resistance on for the stage
+  bool any() const { return friction || rolling_friction; }
 };
 
 struct ScenarioConfig {
@@ -148,6 +168,8 @@ struct ScenarioConfig {
   /// simulation.duration (stages_given = false).
   std::vector<StageConfig> stages;
   bool stages_given = false;
+  /// Per stage (same length as stages): its contact override (fill stages only).
+  std::vector<StageContactOverride> stage_contact;
   std::vector<ProbeConfig> probes;
   OutputConfig output;
 

@@ -81,21 +81,32 @@ TimeStepChoice choose_time_step(const Scenario& s) {
   return c;
 }
 
-template <int D>
-void build_simulation(const Scenario& s, const TimeStepChoice& step, Simulation<D>& sim) {
-  const ScenarioConfig& cfg = s.config;
-  if (cfg.dimension() != D) throw std::logic_error("build_simulation: dimension mismatch");
-  for (const Material& m : cfg.materials) sim.materials.add(m);
+MaterialTable material_table(const ScenarioConfig& cfg, const StageContactOverride* contact) {
+  MaterialTable table;
+  for (Material m : cfg.materials) {
+    if (contact && contact->friction) m.friction = *contact->friction;
+    if (contact && contact->rolling_friction) m.rolling_friction = *contact->rolling_friction;
+    table.add(m);
+  }
   for (const MaterialPairConfig& p : cfg.material_pairs) {
     PairOverride o;
     o.a = cfg.material_index(p.a);
     o.b = cfg.material_index(p.b);
     o.restitution = p.restitution;
-    o.friction = p.friction;
-    o.rolling_friction = p.rolling_friction;
-    sim.materials.set_override(o);
+    o.friction = contact && contact->friction ? contact->friction : p.friction;
+    o.rolling_friction =
+        contact && contact->rolling_friction ? contact->rolling_friction : p.rolling_friction;
+    table.set_override(o);
   }
-  sim.materials.finalize(cfg.simulation.damping_model);
+  table.finalize(cfg.simulation.damping_model);
+  return table;
+}
+
+template <int D>
+void build_simulation(const Scenario& s, const TimeStepChoice& step, Simulation<D>& sim) {
+  const ScenarioConfig& cfg = s.config;
+  if (cfg.dimension() != D) throw std::logic_error("build_simulation: dimension mismatch");
+  sim.materials = material_table(cfg);
 
   for (const WallConfig& c : cfg.walls) {
     Wall<D> w;

@@ -29,6 +29,12 @@ double particle_mass(const ScenarioConfig& cfg, const Material& m, double radius
 /// material with the smallest of every other (and with every wall material).
 TimeStepChoice choose_time_step(const Scenario& s);
 
+/// The scenario's materials and material pairs as a finalized table. With `contact`, its
+/// friction and rolling friction replace those of every material and every pair (a fill
+/// stage's packing-preparation override).
+MaterialTable material_table(const ScenarioConfig& cfg,
+                             const StageContactOverride* contact = nullptr);
+
 /// Fills an empty Simulation (materials finalized, walls, particles, params). Call
 /// sim.setup() afterwards. D must equal s.config.dimension().
 template <int D>

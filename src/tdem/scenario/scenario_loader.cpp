@@ -12,6 +12,7 @@
 #include "tdem/scenario/scenario_checks.hpp"
 #include "tdem/scenario/scenario_sections.hpp"
 #include "tdem/scenario/scenario_stages.hpp"
+#include "tdem/scenario/scenario_table.hpp"
 #include "tdem/scenario/toml_reader.hpp"
 
 namespace tdem::scenario {
@@ -204,6 +205,7 @@ void check_count(TableReader& r, const char* key, double interval, double span, 
 
 void read_output(TableReader& r, const ScenarioConfig& cfg, OutputConfig& o) {
   o.snapshot_interval = r.number("snapshot_interval", 0.0, Range::non_negative("interval"));
+  o.vtk = r.boolean("vtk", true);
   o.energy_interval = r.number("energy_interval", 0.0, Range::non_negative("interval"));
   o.progress_interval = r.number("progress_interval", 2.0, Range::non_negative("interval"));
   o.probe_interval = r.number("probe_interval", 0.0, Range::non_negative("interval"));
@@ -211,9 +213,22 @@ void read_output(TableReader& r, const ScenarioConfig& cfg, OutputConfig& o) {
   check_count(r, "snapshot_interval", o.snapshot_interval, span, 1e5, "snapshots");
   check_count(r, "energy_interval", o.energy_interval, span, 1e6, "rows");
   check_count(r, "probe_interval", o.probe_interval, span, 1e6, "rows");
-  if (r.has("fit_window")) {
+  o.relax_snapshots_per_decade = r.number("relax_snapshots_per_decade", 1.0,
+                                          Range::closed(0.0, 100.0, "snapshots per decade"));
+  if (r.is_string("fit_window")) {
+    r.choice("fit_window", "rise", {"rise"});
+    o.fit_rise = true;
+    if (r.has("fit_rise_fractions")) {
+      const auto f = r.number_list("fit_rise_fractions", Range::open(0.0, 1.0, "fraction"));
+      if (f.size() != 2 || !(f[1] > f[0]))
+        r.fail("fit_rise_fractions", "expected two fractions [lo, hi] with 0 < lo < hi < 1");
+      o.fit_rise_fractions = {f[0], f[1]};
+    }
+  } else if (r.has("fit_window")) {
+    if (r.has("fit_rise_fractions"))
+      r.fail("fit_rise_fractions", "is only used with fit_window = \"rise\"");
     const auto w = r.number_list("fit_window", Range::non_negative("t"));
-    if (w.size() != 2) r.fail("fit_window", "expected two times [t0, t1] [s]");
+    if (w.size() != 2) r.fail("fit_window", "expected two times [t0, t1] [s], or \"rise\"");
     if (!(w[1] > w[0]))
       r.fail("fit_window", fmt::format("expected t0 < t1, got [{}, {}]", w[0], w[1]));
     if (const StageConfig* relax = last_relax_stage(cfg); relax && w[0] >= relax->duration)
@@ -222,6 +237,8 @@ void read_output(TableReader& r, const ScenarioConfig& cfg, OutputConfig& o) {
                          "{} s; the window is in seconds since that stage began",
                          w[0], relax->name, relax->line, relax->duration));
     o.fit_window = std::array<double, 2>{w[0], w[1]};
+  } else if (r.has("fit_rise_fractions")) {
+    r.fail("fit_rise_fractions", "is only used with fit_window = \"rise\"");
   }
 }
 
@@ -235,13 +252,12 @@ void check_text(std::string_view text, const std::string& name) {
                        fmt::format("binary data (byte 0x{:02x}): this is not a TOML text file", c));
   }
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
-    throw InputError(name, 1, "", "the scenario file is empty");
+    throw InputError(name, 1, "", "the file is empty");
 }
 
 }  // namespace
 
-Scenario load_scenario_text(std::string_view text, const std::string& name,
-                            const std::string& base_dir) {
+toml::table parse_toml_text(std::string_view text, const std::string& name) {
   check_text(text, name);
   toml::table root;
   try {
@@ -250,9 +266,31 @@ Scenario load_scenario_text(std::string_view text, const std::string& name,
     throw InputError(name, static_cast<int>(e.source().begin.line), "",
                      fmt::format("syntax error: {}", e.description()));
   }
-  if (root.empty())
-    throw InputError(name, 1, "", "the scenario file contains no settings (only comments)");
+  if (root.empty()) throw InputError(name, 1, "", "the file contains no settings (only comments)");
+  return root;
+}
 
+std::string read_text_file(const std::string& path, const char* what) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path, 0, "", fmt::format("no such {}", what));
+  if (fs::is_directory(path, ec))
+    throw InputError(path, 0, "", fmt::format("is a directory, not a {}", what));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", fmt::format("cannot open the {} for reading", what));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Scenario load_scenario_text(std::string_view text, const std::string& name,
+                            const std::string& base_dir) {
+  const toml::table root = parse_toml_text(text, name);
+  return load_scenario_table(root, name, base_dir);
+}
+
+Scenario load_scenario_table(const toml::table& root, const std::string& name,
+                             const std::string& base_dir) {
   Scenario s;
   ScenarioConfig& cfg = s.config;
   cfg.file = name;
@@ -309,11 +347,16 @@ Scenario load_scenario_text(std::string_view text, const std::string& name,
   }
   for (const toml::table* t : top.table_array("stage")) {
     TableReader r(*t, name, "stage");
-    cfg.stages.push_back(read_stage(r, cfg));
+    StageContactOverride contact;
+    cfg.stages.push_back(read_stage(r, cfg, contact));
+    cfg.stage_contact.push_back(contact);
     r.finish();
   }
   cfg.stages_given = !cfg.stages.empty();
-  if (!cfg.stages_given) cfg.stages.push_back(implicit_run_stage(cfg.simulation.duration));
+  if (!cfg.stages_given) {
+    cfg.stages.push_back(implicit_run_stage(cfg.simulation.duration));
+    cfg.stage_contact.emplace_back();
+  }
   for (const toml::table* t : top.table_array("probe")) {
     TableReader r(*t, name, "probe");
     cfg.probes.push_back(read_probe(r, cfg));
@@ -334,17 +377,9 @@ Scenario load_scenario_text(std::string_view text, const std::string& name,
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, 0, "", "no such scenario file");
-  if (fs::is_directory(path, ec))
-    throw InputError(path, 0, "", "is a directory, not a scenario file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the scenario file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const fs::path parent = fs::path(path).parent_path();
-  return load_scenario_text(text.str(), path, parent.empty() ? "." : parent.string());
+  const std::string text = read_text_file(path, "scenario file");
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return load_scenario_text(text, path, parent.empty() ? "." : parent.string());
 }
 
 }  // namespace tdem::scenario

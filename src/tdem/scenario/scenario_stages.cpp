@@ -80,6 +80,9 @@ constexpr StageKey kStageKeys[] = {
     {"hammer_mass", kImpact},
     {"hammer_speed", kImpact},
     {"hammer_gap", kImpact},
+    {"hold_hammer", kImpact},
+    {"friction", kFill},
+    {"rolling_friction", kFill},
     {"solver", kRelax},
     {"first_step", kRelax},
     {"step_growth", kRelax},
@@ -126,8 +129,11 @@ void read_quiet(TableReader& r, StageConfig& s) {
   s.quiet_speed = r.number("quiet_speed", s.quiet_speed, Range::positive("quiet_speed"));
 }
 
-void read_fill(TableReader& r, const ScenarioConfig& cfg, StageConfig& s) {
+void read_fill(TableReader& r, const ScenarioConfig& cfg, StageConfig& s,
+               StageContactOverride& contact) {
   const int dim = cfg.dimension();
+  contact.friction = r.optional_number("friction", Range::non_negative("mu"));
+  contact.rolling_friction = r.optional_number("rolling_friction", Range::non_negative("mu_r"));
   const std::string mode = r.choice("mode", "settle", {"settle", "grow"});
   s.fill_mode = mode == "grow" ? FillMode::grow : FillMode::settle;
   if (s.fill_mode == FillMode::grow) {
@@ -184,6 +190,7 @@ void read_impact(TableReader& r, const ScenarioConfig& cfg, StageConfig& s) {
   }
   s.hammer_speed = r.required_number("hammer_speed", Range::non_negative("v0"));
   s.hammer_gap = r.number("hammer_gap", 0.0, Range::non_negative("gap"));
+  s.hold_hammer = r.boolean("hold_hammer", false);
 }
 
 void read_relax(TableReader& r, const ScenarioConfig& cfg, StageConfig& s) {
@@ -220,7 +227,8 @@ void read_relax(TableReader& r, const ScenarioConfig& cfg, StageConfig& s) {
 
 }  // namespace
 
-StageConfig read_stage(TableReader& r, const ScenarioConfig& cfg) {
+StageConfig read_stage(TableReader& r, const ScenarioConfig& cfg, StageContactOverride& contact) {
+  contact = StageContactOverride{};
   StageConfig s;
   s.line = r.line();
   if (!r.has("type"))
@@ -248,7 +256,7 @@ StageConfig read_stage(TableReader& r, const ScenarioConfig& cfg) {
   switch (s.kind) {
     case StageKind::fill:
       read_quiet(r, s);
-      read_fill(r, cfg, s);
+      read_fill(r, cfg, s, contact);
       break;
     case StageKind::impact:
       read_quiet(r, s);

@@ -11,7 +11,8 @@ namespace tdem::scenario {
 
 /// Reads one [[stage]] block; walls, thermal settings and the earlier stages of cfg are
 /// already known.
-StageConfig read_stage(TableReader& r, const ScenarioConfig& cfg);
+/// A fill stage's friction and rolling_friction go to `contact`.
+StageConfig read_stage(TableReader& r, const ScenarioConfig& cfg, StageContactOverride& contact);
 
 /// Reads one [[probe]] block; the earlier probes of cfg are already known.
 ProbeConfig read_probe(TableReader& r, const ScenarioConfig& cfg);

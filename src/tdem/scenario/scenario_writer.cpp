@@ -137,7 +137,7 @@ void write_block(Writer& w, const ParticleBlockConfig& b, int dim) {
   }
 }
 
-void write_stage(Writer& w, const StageConfig& s, int dim) {
+void write_stage(Writer& w, const StageConfig& s, const StageContactOverride& contact, int dim) {
   w.header("[[stage]]");
   w.line("type", quote(stage_type_name(s.kind)));
   w.line("name", quote(s.name));
@@ -156,6 +156,8 @@ void write_stage(Writer& w, const StageConfig& s, int dim) {
         w.line("target_solid_fraction", num(s.target_solid_fraction));
         w.line("growth_rate", num(s.growth_rate));
       }
+      if (contact.friction) w.line("friction", num(*contact.friction));
+      if (contact.rolling_friction) w.line("rolling_friction", num(*contact.rolling_friction));
       if (s.measure_box) {
         std::vector<double> box;
         for (int d = 0; d < dim; ++d) box.push_back((*s.measure_box)[d]);
@@ -168,6 +170,7 @@ void write_stage(Writer& w, const StageConfig& s, int dim) {
       w.line("hammer_mass", num(s.hammer_mass));
       w.line("hammer_speed", num(s.hammer_speed));
       w.line("hammer_gap", num(s.hammer_gap));
+      w.line("hold_hammer", boolean(s.hold_hammer));
       break;
     case StageKind::relax:
       w.line("solver", quote(s.solver == RelaxSolver::implicit ? "implicit" : "explicit"));
@@ -281,15 +284,24 @@ std::string resolved_scenario_toml(const ScenarioConfig& cfg) {
     if (g.fixed_temperature) w.line("fixed_temperature", boolean(*g.fixed_temperature));
   }
   if (cfg.stages_given)
-    for (const StageConfig& st : cfg.stages) write_stage(w, st, dim);
+    for (std::size_t k = 0; k < cfg.stages.size(); ++k)
+      write_stage(w, cfg.stages[k],
+                  k < cfg.stage_contact.size() ? cfg.stage_contact[k] : StageContactOverride{}, dim);
   for (const ProbeConfig& p : cfg.probes) write_probe(w, p, dim);
   w.header("[output]");
   w.line("snapshot_interval", num(cfg.output.snapshot_interval));
+  w.line("vtk", boolean(cfg.output.vtk));
   w.line("energy_interval", num(cfg.output.energy_interval));
   w.line("progress_interval", num(cfg.output.progress_interval));
   w.line("probe_interval", num(cfg.output.probe_interval));
-  if (cfg.output.fit_window)
+  w.line("relax_snapshots_per_decade", num(cfg.output.relax_snapshots_per_decade));
+  if (cfg.output.fit_rise) {
+    w.line("fit_window", quote("rise"));
+    w.line("fit_rise_fractions",
+           num_list({cfg.output.fit_rise_fractions[0], cfg.output.fit_rise_fractions[1]}));
+  } else if (cfg.output.fit_window) {
     w.line("fit_window", num_list({(*cfg.output.fit_window)[0], (*cfg.output.fit_window)[1]}));
+  }
   return w.text;
 }
 

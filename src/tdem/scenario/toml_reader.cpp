@@ -77,12 +77,20 @@ std::string TableReader::qualified(std::string_view key) const {
   return m_path + "." + std::string(key);
 }
 
+const std::string& TableReader::file_of(std::string_view key) const {
+  // a table merged from several files (a study variant over its base scenario) keeps
+  // each node's own source
+  if (const toml::node* n = m_table.get(key); n && n->source().path) return *n->source().path;
+  if (m_table.source().path) return *m_table.source().path;
+  return m_file;
+}
+
 void TableReader::fail(std::string_view key, const std::string& message) const {
-  throw InputError(m_file, line_of(key), qualified(key), message);
+  throw InputError(file_of(key), line_of(key), qualified(key), message);
 }
 
 void TableReader::fail_at(int line, std::string_view key, const std::string& message) const {
-  throw InputError(m_file, line, qualified(key), message);
+  throw InputError(file_of(key), line, qualified(key), message);
 }
 
 const toml::node* TableReader::get(std::string_view key) {
@@ -92,6 +100,11 @@ const toml::node* TableReader::get(std::string_view key) {
 
 bool TableReader::has(std::string_view key) {
   return get(key) != nullptr;
+}
+
+bool TableReader::is_string(std::string_view key) {
+  const toml::node* n = get(key);
+  return n && n->is_string();
 }
 
 double TableReader::to_number(std::string_view key, const toml::node& node,
@@ -289,7 +302,10 @@ void TableReader::finish() const {
     std::string accepted;
     for (const auto& a : m_known) accepted += (accepted.empty() ? "" : ", ") + a;
     const int kl = static_cast<int>(k.source().begin.line);
-    throw InputError(m_file, kl > 0 ? kl : node_line(v), qualified(k.str()),
+    const std::string& file = k.source().path   ? *k.source().path
+                              : v.source().path ? *v.source().path
+                                                : m_file;
+    throw InputError(file, kl > 0 ? kl : node_line(v), qualified(k.str()),
                      fmt::format("unknown key in {}; accepted keys: {}",
                                  m_path.empty() ? "the top level" : "[" + m_path + "]", accepted));
   }

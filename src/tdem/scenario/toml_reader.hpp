@@ -57,8 +57,11 @@ class TableReader {
   int line() const;                         ///< line of the table's header (or first key)
   int line_of(std::string_view key) const;  ///< line of a key's value; the table's if absent
   bool has(std::string_view key);           ///< present? (marks the key as known)
+  bool is_string(std::string_view key);     ///< present and a string? (marks it as known)
   std::string qualified(std::string_view key) const;  ///< "material.poisson_ratio"
   const std::string& file() const { return m_file; }
+  /// The file a key's value comes from: its node's source, else the table's, else file().
+  const std::string& file_of(std::string_view key) const;
 
   [[noreturn]] void fail(std::string_view key, const std::string& message) const;
   [[noreturn]] void fail_at(int line, std::string_view key, const std::string& message) const;
