@@ -246,3 +246,34 @@ TEST(ScenarioSources, FccLatticeCountsAndSpacing) {
 }
 
 }  // namespace
+
+TEST(ScenarioSources, RandomInsertionDrawsLognormalRadiiInsideTheWindow) {
+  ScratchDir dir;
+  const std::string text =
+      kHead3D +
+      "[[particles]]\nsource = \"random\"\nmaterial = \"iron\"\n"
+      "box_min = [0, 0, 0]\nbox_max = [0.05, 0.05, 0.05]\ncount = 2000\n"
+      "radius_min = 0.0002\nradius_max = 0.002\ndistribution = \"lognormal\"\n"
+      "radius_mean = 0.0006\nradius_sd = 0.25\n";
+  const Scenario a = load(dir, text);
+  ASSERT_EQ(a.particles.size(), 2000u);
+  double mean_log = 0.0;
+  for (const auto& p : a.particles) {
+    EXPECT_GE(p.radius, 0.0002);
+    EXPECT_LE(p.radius, 0.002);
+    mean_log += std::log(p.radius) / 2000.0;
+  }
+  // the window holds > 99.99 % of the distribution: ln R has mean ln(median) within 5
+  // standard errors (0.25 / sqrt(2000) = 0.0056)
+  EXPECT_NEAR(mean_log, std::log(0.0006), 5 * 0.0056);
+  // a median outside the window is refused with its key
+  try {
+    load(dir, kHead3D + "[[particles]]\nsource = \"random\"\nmaterial = \"iron\"\n"
+                        "box_min = [0, 0, 0]\nbox_max = [0.05, 0.05, 0.05]\ncount = 10\n"
+                        "radius_min = 0.0002\nradius_max = 0.002\ndistribution = \"normal\"\n"
+                        "radius_mean = 0.003\nradius_sd = 0.0001\n");
+    FAIL() << "expected an InputError";
+  } catch (const tdem::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("radius_mean"), std::string::npos) << e.what();
+  }
+}

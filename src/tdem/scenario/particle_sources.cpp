@@ -98,7 +98,9 @@ void add_random(Scenario& s, int block) {
 
   const long max_tries = b.attempts * b.count;
   long placed = 0, tries = 0;
-  double r = rng.uniform(b.radius_min, b.radius_max);
+  const RadiusDistribution sizes{b.distribution, b.radius_min, b.radius_max, b.radius_mean,
+                                 b.radius_sd};
+  double r = sizes.sample(rng);
   while (placed < b.count && tries < max_tries) {
     ++tries;
     Vec3d x{};
@@ -117,7 +119,7 @@ void add_random(Scenario& s, int block) {
     p.entry = placed++;
     grid.insert(static_cast<int>(s.particles.size()), x);
     s.particles.push_back(p);
-    r = rng.uniform(b.radius_min, b.radius_max);
+    r = sizes.sample(rng);
   }
   if (placed == b.count) return;
   throw InputError(

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "tdem/core/radius_distribution.hpp"
 #include "tdem/sim/sim_params.hpp"
 #include "tdem/sim/stage_config.hpp"
 #include "tdem/state/material.hpp"
@@ -97,7 +98,11 @@ struct ParticleBlockConfig {
   // random
   Vec3d box_min{}, box_max{};  ///< [m]
   long count = 0;
-  double radius_min = 0.0, radius_max = 0.0;  ///< uniform radius range [m]
+  double radius_min = 0.0, radius_max = 0.0;  ///< radius range (truncation window) [m]
+  /// random: radius distribution inside [radius_min, radius_max]
+  RadiusDistributionKind distribution = RadiusDistributionKind::uniform;
+  double radius_mean = 0.0;  ///< normal: mean radius; lognormal: median radius [m]
+  double radius_sd = 0.0;    ///< normal: standard deviation [m]; lognormal: sd of ln R [-]
   long attempts = 1000;                       ///< attempts per particle before giving up
 };
 

@@ -91,6 +91,20 @@ void read_random(TableReader& r, int dim, ParticleBlockConfig& b) {
       r.fail("radius_max", fmt::format("{} is out of range; expected radius_max >= radius_min = {}",
                                        b.radius_max, b.radius_min));
   }
+  const std::string dist = r.choice("distribution", "uniform", {"uniform", "normal", "lognormal"});
+  if (dist != "uniform") {
+    if (has_radius)
+      r.fail("distribution", "a " + dist + " distribution needs radius_min and radius_max "
+             "(its truncation window), not radius");
+    b.distribution =
+        dist == "normal" ? RadiusDistributionKind::normal : RadiusDistributionKind::lognormal;
+    b.radius_mean = r.required_number("radius_mean", Range::positive("radius_mean"));
+    b.radius_sd = r.required_number("radius_sd", Range::positive("radius_sd"));
+    if (b.radius_mean < b.radius_min || b.radius_mean > b.radius_max)
+      r.fail("radius_mean", fmt::format("{} is out of range; expected radius_min <= radius_mean "
+                                        "<= radius_max ({} to {})",
+                                        b.radius_mean, b.radius_min, b.radius_max));
+  }
   for (int d = 0; d < dim; ++d)
     if (b.box_max[d] - b.box_min[d] < 2.0 * b.radius_max)
       r.fail("box_max", fmt::format("the box is narrower than a particle along axis {} ({} m < "

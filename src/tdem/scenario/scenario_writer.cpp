@@ -131,6 +131,12 @@ void write_block(Writer& w, const ParticleBlockConfig& b, int dim) {
       } else {
         w.line("radius_min", num(b.radius_min));
         w.line("radius_max", num(b.radius_max));
+        if (b.distribution != RadiusDistributionKind::uniform) {
+          w.line("distribution",
+                 quote(b.distribution == RadiusDistributionKind::normal ? "normal" : "lognormal"));
+          w.line("radius_mean", num(b.radius_mean));
+          w.line("radius_sd", num(b.radius_sd));
+        }
       }
       w.line("attempts", fmt::format("{}", b.attempts));
       break;
