@@ -25,6 +25,7 @@ struct RunOptions {
   std::string out;
   bool force = false;
   bool no_plots = false;
+  int threads = 0;  // engine threads; 0 = OMP_NUM_THREADS (one below 4,096 particles)
 };
 
 int run(const RunOptions& opt) {
@@ -33,6 +34,7 @@ int run(const RunOptions& opt) {
   study::RunOptions run;
   run.out = opt.out;
   run.force = opt.force;
+  run.threads = opt.threads;
   if (opt.scenario.empty()) {
     run.label = std::string(scenario::kDefaultScenarioName);
     sc = scenario::load_scenario_text(scenario::default_scenario_toml(), run.label, ".");
@@ -63,6 +65,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   sub->add_flag("--force", opt->force,
                 "reuse an existing folder, replacing the outputs of an earlier run");
   sub->add_flag("--no-plots", opt->no_plots, "do not make the PNG figures (scripts/plot_run.py)");
+  sub->add_option("--threads", opt->threads,
+                  "engine threads (default: OMP_NUM_THREADS; one below 4,096 particles)")
+      ->check(CLI::Range(0, 1024));
   sub->callback([opt, &exit_code] { exit_code = run(*opt); });
 }
 
