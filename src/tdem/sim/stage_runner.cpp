@@ -36,36 +36,43 @@ double quiet_threshold(const StageConfig& stage, const Simulation<D>& sim) {
 }
 
 template <int D>
+MeasureBox<D> measure_box(const Simulation<D>& sim,
+                          const std::optional<std::array<double, 6>>& box) {
+  const auto& p = sim.particles;
+  MeasureBox<D> b;
+  if (box) {
+    for (int d = 0; d < D; ++d) {
+      b.lo[d] = (*box)[d];
+      b.hi[d] = (*box)[3 + d];
+    }
+    return b;
+  }
+  if (p.size() == 0) return b;
+  for (int d = 0; d < D; ++d) {
+    b.lo[d] = std::numeric_limits<double>::max();
+    b.hi[d] = std::numeric_limits<double>::lowest();
+  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (int d = 0; d < D; ++d) {
+      b.lo[d] = std::min(b.lo[d], p.x[i][d] - p.radius[i]);
+      b.hi[d] = std::max(b.hi[d], p.x[i][d] + p.radius[i]);
+    }
+  return b;
+}
+
+template <int D>
 double solid_fraction(const Simulation<D>& sim, const std::optional<std::array<double, 6>>& box) {
   const auto& p = sim.particles;
   if (p.size() == 0) return 0.0;
-  Vec<D> lo, hi;
-  if (box) {
-    for (int d = 0; d < D; ++d) {
-      lo[d] = (*box)[d];
-      hi[d] = (*box)[3 + d];
-    }
-  } else {
-    for (int d = 0; d < D; ++d) {
-      lo[d] = std::numeric_limits<double>::max();
-      hi[d] = std::numeric_limits<double>::lowest();
-    }
-    for (std::size_t i = 0; i < p.size(); ++i)
-      for (int d = 0; d < D; ++d) {
-        lo[d] = std::min(lo[d], p.x[i][d] - p.radius[i]);
-        hi[d] = std::max(hi[d], p.x[i][d] + p.radius[i]);
-      }
-  }
-  double box_volume = 1.0, solid = 0.0;
-  for (int d = 0; d < D; ++d) box_volume *= std::max(0.0, hi[d] - lo[d]);
+  const MeasureBox<D> b = measure_box(sim, box);
+  double solid = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    bool inside = true;
-    for (int d = 0; d < D; ++d) inside = inside && p.x[i][d] >= lo[d] && p.x[i][d] <= hi[d];
-    if (!inside) continue;
+    if (!b.contains(p.x[i])) continue;
     const double r = p.radius[i];
     solid += D == 3 ? 4.0 / 3.0 * std::numbers::pi * r * r * r : std::numbers::pi * r * r;
   }
-  return box_volume > 0.0 ? solid / box_volume : 0.0;
+  const double volume = b.volume();
+  return volume > 0.0 ? solid / volume : 0.0;
 }
 
 namespace {
@@ -327,6 +334,8 @@ std::vector<StageResult> run_stages(const std::vector<StageConfig>& stages, Simu
 #define TDEM_INSTANTIATE_STAGES(D)                                                          \
   template double kinetic_energy_per_particle<D>(const Simulation<D>&);                     \
   template double quiet_threshold<D>(const StageConfig&, const Simulation<D>&);             \
+  template MeasureBox<D> measure_box<D>(const Simulation<D>&,                               \
+                                        const std::optional<std::array<double, 6>>&);       \
   template double solid_fraction<D>(const Simulation<D>&,                                   \
                                     const std::optional<std::array<double, 6>>&);           \
   template bool run_stage<D>(const StageConfig&, Simulation<D>&, StageObserver<D>&,         \

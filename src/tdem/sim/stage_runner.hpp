@@ -47,8 +47,27 @@ double kinetic_energy_per_particle(const Simulation<D>& sim);
 template <int D>
 double quiet_threshold(const StageConfig& stage, const Simulation<D>& sim);
 
-/// Solid fraction of the particles whose centres lie in the box [lo, hi] [-]; the default
-/// box is the bounding box of the particles' surfaces.
+/// A measuring box: the given corners (min x, y, (z), max x, y, (z)) or, when unset, the
+/// bounding box of the particles' surfaces.
+template <int D>
+struct MeasureBox {
+  Vec<D> lo{}, hi{};  ///< corners [m]
+  double volume() const {  ///< [m^3] (2D: area [m^2])
+    double v = 1.0;
+    for (int d = 0; d < D; ++d) v *= hi[d] > lo[d] ? hi[d] - lo[d] : 0.0;
+    return v;
+  }
+  bool contains(const Vec<D>& x) const {
+    for (int d = 0; d < D; ++d)
+      if (x[d] < lo[d] || x[d] > hi[d]) return false;
+    return true;
+  }
+};
+template <int D>
+MeasureBox<D> measure_box(const Simulation<D>& sim,
+                          const std::optional<std::array<double, 6>>& box);
+
+/// Solid fraction of the particles whose centres lie in the measuring box [-].
 template <int D>
 double solid_fraction(const Simulation<D>& sim, const std::optional<std::array<double, 6>>& box);
 

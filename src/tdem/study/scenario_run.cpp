@@ -160,30 +160,11 @@ io::ConductivitySummary measure_conductivity(const Simulation<D>& sim,
   }
   // heat capacity per volume (2D: per area) of the bed: the measuring box, else the extent
   const auto& p = sim.particles;
-  std::array<double, 3> lo{}, hi{};
-  if (schedule.measure_box) {
-    for (int d = 0; d < D; ++d) {
-      lo[d] = (*schedule.measure_box)[d];
-      hi[d] = (*schedule.measure_box)[3 + d];
-    }
-  } else {
-    for (int d = 0; d < D; ++d) {
-      lo[d] = std::numeric_limits<double>::max();
-      hi[d] = std::numeric_limits<double>::lowest();
-    }
-    for (std::size_t i = 0; i < p.size(); ++i)
-      for (int d = 0; d < D; ++d) {
-        lo[d] = std::min(lo[d], p.x[i][d] - p.radius[i]);
-        hi[d] = std::max(hi[d], p.x[i][d] + p.radius[i]);
-      }
-  }
-  double volume = 1.0, capacity = 0.0;
-  for (int d = 0; d < D; ++d) volume *= std::max(0.0, hi[d] - lo[d]);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    bool inside = true;
-    for (int d = 0; d < D; ++d) inside = inside && p.x[i][d] >= lo[d] && p.x[i][d] <= hi[d];
-    if (inside) capacity += p.heat_capacity[i];
-  }
+  const MeasureBox<D> box = measure_box(sim, schedule.measure_box);
+  const double volume = box.volume();
+  double capacity = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (box.contains(p.x[i])) capacity += p.heat_capacity[i];
   if (!(volume > 0.0) || !(capacity > 0.0)) {
     c.note = "the measuring box holds no particle";
     return c;
