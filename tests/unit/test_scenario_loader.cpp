@@ -39,6 +39,12 @@ TEST(ScenarioLoader, AcceptsTheEmbeddedDefault) {
   EXPECT_EQ(s.config.stages.back().kind, tdem::StageKind::relax);
   EXPECT_EQ(s.config.probes.size(), 4u);
   EXPECT_TRUE(s.config.output.fit_rise);
+  // its resolved form (scenario.resolved.toml) loads back to the same configuration
+  const std::string resolved = resolved_scenario_toml(s.config);
+  const Scenario back = load_scenario_text(resolved, "resolved.toml", ".");
+  EXPECT_EQ(resolved_scenario_toml(back.config), resolved);
+  EXPECT_TRUE(back.config.stages[1].hold_hammer);
+  EXPECT_EQ(back.config.stage_contact[0].friction, s.config.stage_contact[0].friction);
 }
 
 TEST(ScenarioLoader, AcceptsEveryExample) {
