@@ -16,19 +16,6 @@ double ledger_magnitude(const EnergyLedger& e) {
   return s;
 }
 
-const char* stage_kind_name(StageKind kind) {
-  switch (kind) {
-    case StageKind::fill:
-      return "fill";
-    case StageKind::impact:
-      return "impact";
-    case StageKind::relax:
-      return "relax";
-    case StageKind::run:
-      return "run";
-  }
-  return "run";
-}
 
 namespace {
 

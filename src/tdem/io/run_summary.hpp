@@ -23,9 +23,6 @@ struct SnapshotRecord {
   std::string vtu;    ///< the VTK snapshot of the same moment (empty: none)
 };
 
-/// "fill", "impact", "relax" or "run".
-const char* stage_kind_name(StageKind kind);
-
 /// One stage as it ran, with the state at its end.
 struct StageSummary {
   StageResult result;

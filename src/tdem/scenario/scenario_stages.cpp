@@ -8,19 +8,7 @@
 
 namespace tdem::scenario {
 
-const char* stage_type_name(StageKind kind) {
-  switch (kind) {
-    case StageKind::fill:
-      return "fill";
-    case StageKind::impact:
-      return "impact";
-    case StageKind::relax:
-      return "relax";
-    case StageKind::run:
-      return "run";
-  }
-  return "run";
-}
+const char* stage_type_name(StageKind kind) { return stage_kind_name(kind); }
 
 StageConfig implicit_run_stage(double duration) {
   StageConfig s;

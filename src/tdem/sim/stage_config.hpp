@@ -15,6 +15,21 @@ enum class StageKind {
   run      ///< plain coupled thermo-mechanics for a given time
 };
 
+/// The name of a stage kind as scenarios and outputs spell it.
+inline const char* stage_kind_name(StageKind kind) {
+  switch (kind) {
+    case StageKind::fill:
+      return "fill";
+    case StageKind::impact:
+      return "impact";
+    case StageKind::relax:
+      return "relax";
+    case StageKind::run:
+      return "run";
+  }
+  return "run";
+}
+
 enum class FillMode { settle, grow };
 enum class RelaxSolver { implicit, explicit_euler };
 
