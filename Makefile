@@ -5,7 +5,7 @@
 BUILD_DIR ?= build/release
 JOBS ?= $(shell nproc)
 
-.PHONY: deps configure build run test clean format test-asan
+.PHONY: deps configure build run test clean format test-asan fuzz
 
 deps:
 	@bash scripts/install-deps.sh
@@ -26,6 +26,11 @@ test-asan: deps
 	@cmake --preset asan >/dev/null
 	@cmake --build --preset asan -j $(JOBS)
 	@ctest --preset asan -j $(JOBS)
+
+# libFuzzer on the scenario loader for FUZZ_SECONDS (build/fuzz, clang; not part of test)
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@bash scripts/fuzz.sh $(FUZZ_SECONDS)
 
 format:
 	@find src apps tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format -i

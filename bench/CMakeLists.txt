@@ -9,5 +9,18 @@ target_link_libraries(bench_relax_2d PRIVATE tdem_lib)
 add_executable(bench_contact_kernel bench_contact_kernel.cpp)
 target_link_libraries(bench_contact_kernel PRIVATE tdem_lib benchmark::benchmark)
 
-set_target_properties(bench_relax_2d bench_contact_kernel PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+# coupled stepping of a dense 100,000-disk 2D compact: particle-steps/s, ns per contact
+add_executable(bench_compact_2d bench_compact_2d.cpp)
+target_link_libraries(bench_compact_2d PRIVATE tdem_lib)
+
+# time per particle-step and bytes per particle from 1e3 to 1e6 spheres (CSV;
+# bench/run_scaling.sh runs it and plots docs/figures/scaling_n.png)
+add_executable(bench_scaling_3d bench_scaling_3d.cpp)
+target_link_libraries(bench_scaling_3d PRIVATE tdem_lib)
+
+# micro benchmark: the whole pair loop (Simulation::step) over a real neighbour list
+add_executable(bench_pair_loop bench_pair_loop.cpp)
+target_link_libraries(bench_pair_loop PRIVATE tdem_lib benchmark::benchmark)
+
+set_target_properties(bench_relax_2d bench_contact_kernel bench_compact_2d bench_scaling_3d
+  bench_pair_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

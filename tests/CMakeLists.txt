@@ -2,6 +2,8 @@ find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE TDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# tests/fuzz is the libFuzzer target (TDEM_FUZZ=ON, scripts/fuzz.sh), not part of the suite
+list(FILTER TDEM_TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")
 add_executable(tdem_tests ${TDEM_TEST_SOURCES})
 target_link_libraries(tdem_tests PRIVATE tdem_lib GTest::gtest_main)
 target_compile_definitions(tdem_tests PRIVATE

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = tdem::kExitOk;
   tdem::app::add_run_command(app, exit_code);
+  tdem::app::add_check_command(app, exit_code);
   tdem::app::add_study_command(app, exit_code);
   tdem::app::add_validate_command(app, exit_code);
   try {
@@ -24,6 +25,9 @@ int main(int argc, char** argv) {
   } catch (const tdem::NumericalError& e) {
     std::cerr << "tdem: numerical error: " << e.what() << "\n";
     return tdem::kExitNumerical;
+  } catch (const tdem::OutputError& e) {
+    std::cerr << "tdem: error: " << e.what() << "\n";
+    return tdem::kExitOutputError;
   } catch (const std::exception& e) {
     std::cerr << "tdem: internal error: " << e.what() << "\n";
     return tdem::kExitFailure;

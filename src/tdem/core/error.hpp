@@ -11,6 +11,7 @@ enum ExitCode : int {
   kExitFailure = 1,      ///< a validation case failed, or an unexpected internal error
   kExitInputError = 2,   ///< the user's input (scenario, file, option) is wrong
   kExitNumerical = 3,    ///< the run stopped on numerical trouble (NaN, runaway overlap, ...)
+  kExitOutputError = 4,  ///< an output or checkpoint could not be written (disk full, ...)
   kExitInterrupted = 130 ///< stopped by SIGINT/SIGTERM after writing its outputs
 };
 
@@ -41,6 +42,13 @@ class InputError : public std::runtime_error {
   std::string m_file;
   int m_line;
   std::string m_key;
+};
+
+/// An output file or checkpoint could not be written (disk full, no permission). The run
+/// stops; files written earlier, the last good checkpoint among them, are kept.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// Numerical trouble detected during a run (NaN, runaway overlap, unstable step).

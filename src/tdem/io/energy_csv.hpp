@@ -14,6 +14,10 @@ class EnergyCsv {
   void add(double time, const EnergyLedger& ledger, double initial_total);
   const std::string& text() const { return m_text; }
   long rows() const { return m_rows; }
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(m_text, m_rows);
+  }
 
  private:
   std::string m_text;

@@ -62,6 +62,12 @@ class ProbeRecorder {
   /// reached fractions[1] of it (both within the series). No such part: A, B, R^2 NaN.
   std::vector<ProbeSummary> analyse_rise(int stage, std::array<double, 2> fractions) const;
 
+  /// The recorded series and the members of every stage so far (checkpoints).
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(m_stage_names, m_members, m_stage_of, m_time, m_stage_time, m_values);
+  }
+
  private:
   std::vector<ProbeSpec> m_specs;
   int m_dim;

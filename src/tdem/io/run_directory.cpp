@@ -1,6 +1,12 @@
 #include "tdem/io/run_directory.hpp"
 
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
@@ -13,7 +19,8 @@ namespace fs = std::filesystem;
 
 bool is_run_output_name(const std::string& f) {
   for (const char* name : {"energy.csv", "probes.csv", "run.log", "summary.json",
-                           "scenario.resolved.toml", "particles.pvd", "walls.pvd", "plots.log"})
+                           "scenario.resolved.toml", "particles.pvd", "walls.pvd", "plots.log",
+                           "checkpoint.bin", "checkpoint.trouble.bin"})
     if (f == name) return true;
   if (f.starts_with("snapshot_") && (f.ends_with(".csv") || f.ends_with(".vtu"))) return true;
   if (f.starts_with("walls_") && f.ends_with(".vtu")) return true;
@@ -65,28 +72,51 @@ RunDirectory RunDirectory::create(const std::string& dir, bool force) {
   return RunDirectory(fs::path(dir));
 }
 
-void RunDirectory::write_file(const std::string& name, std::string_view content) const {
-  write_file_atomically(m_path / name, content);
+void RunDirectory::write_file(const std::string& name, std::string_view content,
+                              bool durable) const {
+  write_file_atomically(m_path / name, content, durable);
 }
 
-void write_file_atomically(const fs::path& target, std::string_view content) {
+RunDirectory RunDirectory::open_existing(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw InputError(dir, 0, "--resume", "is not a run folder (no such folder)");
+  return RunDirectory(fs::path(dir));
+}
+
+void write_file_atomically(const fs::path& target, std::string_view content, bool durable) {
   std::string tmp_name = ".";
   tmp_name += target.filename().string();
   tmp_name += ".tmp";
   const fs::path tmp = target.parent_path() / tmp_name;
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) throw std::runtime_error("writing " + tmp.string() + " failed (disk full?)");
+  auto fail = [&](const std::string& what, int err) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw OutputError(fmt::format("cannot write {}: {} ({}); the earlier {} is kept",
+                                  target.string(), what, std::strerror(err),
+                                  target.filename().string()));
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("cannot create " + tmp.filename().string(), errno);
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      fail("writing failed", err);
+    }
+    done += static_cast<std::size_t>(n);
   }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot rename " + tmp.string() + " to " + target.string());
+  // durable: the data reaches the disk before the rename makes it the file of record
+  if (durable && ::fsync(fd) != 0) {
+    const int err = errno;
+    ::close(fd);
+    fail("flushing to disk failed", err);
   }
+  if (::close(fd) != 0) fail("closing failed", errno);
+  if (::rename(tmp.c_str(), target.c_str()) != 0) fail("renaming the temporary file failed", errno);
 }
 
 }  // namespace tdem::io

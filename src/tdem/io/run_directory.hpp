@@ -23,16 +23,23 @@ class RunDirectory {
 
   const std::filesystem::path& path() const { return m_path; }
 
-  /// Writes DIR/name atomically (DIR/.name.tmp, then rename).
-  void write_file(const std::string& name, std::string_view content) const;
+  /// Writes DIR/name atomically (DIR/.name.tmp, then rename); throws OutputError.
+  void write_file(const std::string& name, std::string_view content,
+                  bool durable = false) const;
+  /// An existing run folder, for --resume (nothing is removed). Throws InputError when
+  /// it is not a folder.
+  static RunDirectory open_existing(const std::string& dir);
 
  private:
   explicit RunDirectory(std::filesystem::path p) : m_path(std::move(p)) {}
   std::filesystem::path m_path;
 };
 
-/// Writes target atomically through a temporary file beside it.
-void write_file_atomically(const std::filesystem::path& target, std::string_view content);
+/// Writes target atomically through a temporary file beside it (durable: fsync before the
+/// rename, for checkpoints). Throws OutputError (naming the file and the system's reason)
+/// when it cannot; the earlier file of that name is then left as it was.
+void write_file_atomically(const std::filesystem::path& target, std::string_view content,
+                           bool durable = false);
 
 /// True for the names of files that `tdem run` writes.
 bool is_run_output_name(const std::string& filename);

@@ -24,6 +24,11 @@ class RunLog {
   void print(const std::string& text, std::ostream* to) const;
   const std::string& text() const { return m_text; }
   const std::string& prefix() const { return m_prefix; }
+  /// The recorded text (checkpoints; the prefix and echo belong to this process).
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(m_text);
+  }
 
  private:
   std::ostream* m_echo;

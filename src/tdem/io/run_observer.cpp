@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "tdem/core/error.hpp"
+#include "tdem/io/checkpoint_file.hpp"
 #include "tdem/io/snapshot_csv.hpp"
 #include "tdem/sim/probe.hpp"
 
@@ -77,7 +78,7 @@ void RunObserver<D>::stage_begin(const StageConfig& stage, const Simulation<D>& 
   m_stage = &stage;
   ++m_stage_index;
   m_stage_start = sim.time();
-  m_stage_wall = m_progress.elapsed();
+  m_stage_wall = elapsed();
   m_ledger_at_begin = sim.ledger();
   m_stage_steps = 0;
   m_peak_overlap = sim.stats().max_overlap_ratio;
@@ -114,6 +115,66 @@ void RunObserver<D>::stage_begin(const StageConfig& stage, const Simulation<D>& 
     sample_probes(sim, 0.0);
   }
   sample_energy(sim, true);
+}
+
+template <int D>
+void RunObserver<D>::stage_resume(const StageConfig& stage, const Simulation<D>& sim) {
+  m_stage = &stage;
+  const std::string label =
+      fmt::format("{}/{} {}", m_stage_index + 1, m_schedule.stage_count, stage.name);
+  const bool has_duration = stage.kind == StageKind::run || stage.kind == StageKind::relax;
+  m_progress.begin_stage(label, has_duration ? stage.duration : 0.0,
+                         stage.kind == StageKind::relax ? -1 : sim.step_count());
+  m_checkpoint_wall = elapsed();
+  m_checkpoint_step = sim.step_count();
+  say(fmt::format("stage {} ({}) resumed at t = {:.6g} s, step {}", label,
+                  stage_kind_name(stage.kind), sim.time(), sim.step_count()));
+}
+
+template <int D>
+bool RunObserver<D>::checkpoint_due(const Simulation<D>& sim) {
+  if (!m_schedule.checkpoints) return false;
+  ++m_points_since;
+  const bool relax = m_stage && m_stage->kind == StageKind::relax;
+  const long every = relax ? m_schedule.checkpoint_samples : m_schedule.checkpoint_steps;
+  if (every > 0 && m_points_since >= every) return true;
+  // the clock is read every 64 steps (a relax sample is costly: every one)
+  if (m_schedule.checkpoint_interval <= 0.0 || (!relax && (sim.step_count() & 63) != 0))
+    return false;
+  return elapsed() - m_checkpoint_wall >= m_schedule.checkpoint_interval;
+}
+
+template <int D>
+void RunObserver<D>::write_checkpoint(const std::string& name, const Simulation<D>& sim,
+                                      const StageProgress& progress) {
+  ArchiveWriter out;
+  out(m_schedule.checkpoint_meta, progress, sim, *this);
+  write_checkpoint_file(m_dir.path() / name, D, out.bytes());
+}
+
+template <int D>
+void RunObserver<D>::trouble(const StageConfig&, const Simulation<D>& sim,
+                             const StageProgress& progress, const HealthDiagnosis& diagnosis) {
+  say("tdem: " + diagnosis.message(), true);
+  if (!m_schedule.checkpoints) return;
+  write_checkpoint("checkpoint.trouble.bin", sim, progress);
+  say(fmt::format("  the state at the trouble is in {}; the last good checkpoint{}",
+                  (m_dir.path() / "checkpoint.trouble.bin").string(),
+                  m_checkpoint_step >= 0 ? fmt::format(" (step {}) is checkpoint.bin",
+                                                       m_checkpoint_step)
+                                         : " was not written yet"),
+      true);
+}
+
+template <int D>
+void RunObserver<D>::checkpoint(const StageConfig&, const Simulation<D>& sim,
+                                const StageProgress& progress) {
+  if (!m_schedule.checkpoints) return;
+  write_checkpoint("checkpoint.bin", sim, progress);
+  m_points_since = 0;
+  m_checkpoint_wall = elapsed();
+  m_checkpoint_step = sim.step_count();
+  ++m_checkpoints;
 }
 
 template <int D>
@@ -174,7 +235,7 @@ void RunObserver<D>::stage_end(const StageConfig& stage, const Simulation<D>& si
   st.solid_fraction = solid_fraction(sim, m_schedule.measure_box);
   st.coordination = coordination_number(sim);
   st.peak_overlap_ratio = std::max(m_peak_overlap, sim.stats().max_overlap_ratio);
-  st.wall_clock = m_progress.elapsed() - m_stage_wall;
+  st.wall_clock = elapsed() - m_stage_wall;
   temperature_stats(sim, st);
   m_summary.stages.push_back(st);
   std::string line = fmt::format(
@@ -213,7 +274,7 @@ void RunObserver<D>::abort_stage(const Simulation<D>& sim, const std::string& re
   st.solid_fraction = solid_fraction(sim, m_schedule.measure_box);
   st.coordination = coordination_number(sim);
   st.peak_overlap_ratio = m_peak_overlap;
-  st.wall_clock = m_progress.elapsed() - m_stage_wall;
+  st.wall_clock = elapsed() - m_stage_wall;
   temperature_stats(sim, st);
   m_summary.stages.push_back(st);
   m_stage = nullptr;

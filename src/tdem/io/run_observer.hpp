@@ -5,9 +5,11 @@
 #include <array>
 #include <functional>
 #include <optional>
+#include <type_traits>
 #include <string>
 #include <vector>
 
+#include "tdem/core/archive.hpp"
 #include "tdem/io/energy_csv.hpp"
 #include "tdem/io/probe_recorder.hpp"
 #include "tdem/io/run_directory.hpp"
@@ -33,6 +35,15 @@ struct RunSchedule {
   /// box the solid fraction is measured in (min, max) [m]; unset: the particles' extent
   std::optional<std::array<double, 6>> measure_box;
   std::function<bool()> stop;  ///< polled between steps; true ends the run
+  /// checkpoints (docs/RELIABILITY.md): every this many seconds of wall clock (0 = none),
+  /// every this many coupled steps and relax samples (0 = none); and when stopped
+  double checkpoint_interval = 0.0;
+  long checkpoint_steps = 0;
+  long checkpoint_samples = 0;
+  bool checkpoints = false;     ///< write checkpoints at all (also on a stop)
+  std::string checkpoint_meta;  ///< archived run identity, the first record of each checkpoint
+  /// the health check (docs/RELIABILITY.md); unset: none
+  std::optional<HealthLimits> health;
 };
 
 /// Mean coordination number 2 (particle contacts) / (free particles) of the last force
@@ -54,6 +65,38 @@ class RunObserver final : public StageObserver<D> {
   void stage_end(const StageConfig& stage, const Simulation<D>& sim,
                  const StageResult& result) override;
   bool stop_requested() override { return m_schedule.stop && m_schedule.stop(); }
+  bool checkpoint_due(const Simulation<D>& sim) override;
+  /// Writes DIR/checkpoint.bin (atomically): the identity, the stage progress, the
+  /// simulation and this observer's state with the log, summary and probe series.
+  void checkpoint(const StageConfig& stage, const Simulation<D>& sim,
+                  const StageProgress& progress) override;
+  void stage_resume(const StageConfig& stage, const Simulation<D>& sim) override;
+  const HealthLimits* health_limits() const override {
+    return m_schedule.health ? &*m_schedule.health : nullptr;
+  }
+  /// Logs the diagnosis (stderr too) and writes DIR/checkpoint.trouble.bin, the state at
+  /// the trouble (checkpoint.bin, the last good state, is kept).
+  void trouble(const StageConfig& stage, const Simulation<D>& sim, const StageProgress& progress,
+               const HealthDiagnosis& diagnosis) override;
+  /// Checkpoints written by this process, and the step of the last one (-1: none).
+  long checkpoints_written() const { return m_checkpoints; }
+  long last_checkpoint_step() const { return m_checkpoint_step; }
+
+  /// This observer's state with its log, summary and probe series (checkpoints). After a
+  /// read the next call is stage_resume.
+  template <class Archive>
+  void persist(Archive& ar) {
+    double elapsed_now = elapsed();
+    ar(elapsed_now);
+    if constexpr (std::is_same_v<Archive, ArchiveReader>)
+      m_elapsed_offset = elapsed_now - m_progress.elapsed();
+    ar(m_log, m_summary.stages, m_summary.snapshots, m_summary.energy_scale, m_probes, m_energy, m_vtk, m_stage_index,
+       m_stage_start, m_stage_wall, m_ledger_at_begin, m_stage_steps, m_peak_overlap,
+       m_energy_every, m_next_energy, m_probe_every, m_next_probe, m_relax_samples, m_relax_grid,
+       m_next_relax_snapshot, m_last_relax, m_last_relax_duration, m_next_snapshot,
+       m_energy_step, m_snapshot_step, m_energy_time, m_snapshot_time, m_peak_temperature,
+       m_peak_time);
+  }
 
   /// Records the stage that an exception cut short (end_reason = reason).
   void abort_stage(const Simulation<D>& sim, const std::string& reason);
@@ -71,7 +114,8 @@ class RunObserver final : public StageObserver<D> {
   /// Recorder index of the last relax stage begun (-1: none) and that stage's duration [s].
   int last_relax_stage() const { return m_last_relax; }
   double last_relax_duration() const { return m_last_relax_duration; }
-  double elapsed() const { return m_progress.elapsed(); }
+  /// Wall clock of the run so far, earlier sessions of a resumed run included [s].
+  double elapsed() const { return m_elapsed_offset + m_progress.elapsed(); }
 
  private:
   void sample_energy(const Simulation<D>& sim, bool check);
@@ -83,6 +127,8 @@ class RunObserver final : public StageObserver<D> {
   void temperature_stats(const Simulation<D>& sim, StageSummary& st);
   void report(const StageConfig& stage, const Simulation<D>& sim, double done);
   void write_tables() const;
+  void write_checkpoint(const std::string& name, const Simulation<D>& sim,
+                        const StageProgress& progress);
 
   const RunDirectory& m_dir;
   RunLog& m_log;
@@ -111,6 +157,12 @@ class RunObserver final : public StageObserver<D> {
   long m_energy_step = -1, m_snapshot_step = -1;
   double m_energy_time = -1.0, m_snapshot_time = -1.0;
   double m_peak_temperature = 0.0, m_peak_time = 0.0;
+  // checkpoints
+  double m_elapsed_offset = 0.0;  // wall clock of earlier sessions [s]
+  double m_checkpoint_wall = 0.0; // elapsed() at the last checkpoint (or the start) [s]
+  long m_checkpoint_step = -1;    // step of the last checkpoint
+  long m_points_since = 0;        // steps or samples since the last checkpoint
+  long m_checkpoints = 0;
 };
 
 }  // namespace tdem::io

@@ -21,6 +21,10 @@ struct SnapshotRecord {
   long step = 0;
   double time = 0.0;  ///< [s]
   std::string vtu;    ///< the VTK snapshot of the same moment (empty: none)
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(file, step, time, vtu);
+  }
 };
 
 /// One stage as it ran, with the state at its end.
@@ -34,6 +38,11 @@ struct StageSummary {
   double dissipated = 0.0;          ///< ledger "dissipated" at the end (damping, caught hammer) [J]
   double mean_temperature = 0.0;    ///< heat-capacity-weighted mean temperature at the end [K]
   double max_temperature = 0.0;     ///< largest particle temperature at the end [K]
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(result, solid_fraction, coordination, peak_overlap_ratio, wall_clock, elastic, dissipated,
+       mean_temperature, max_temperature);
+  }
 };
 
 /// One probe and its log-law fit dT = A ln t + B (MODEL.md §6).

@@ -29,6 +29,10 @@ enum class VtkEncoding {
 struct PvdEntry {
   double time = 0.0;  ///< simulated time [s]
   std::string file;   ///< path relative to the .pvd file
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(time, file);
+  }
 };
 
 /// The text of a .pvd collection (VTKFile type="Collection") listing the entries in order.
@@ -89,6 +93,12 @@ class VtkSeriesWriter {
   /// "snapshot_000042.vtu", "walls_000042.vtu"
   static std::string snapshot_file_name(std::size_t index);
   static std::string walls_file_name(std::size_t index);
+
+  /// The series written so far (checkpoints).
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(m_material_names, m_particles, m_walls);
+  }
 
  private:
   std::filesystem::path m_directory;

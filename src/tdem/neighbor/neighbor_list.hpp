@@ -39,6 +39,13 @@ class NeighborList {
   std::vector<double>& conductance() { return m_conductance; }
   const std::vector<double>& conductance() const { return m_conductance; }
 
+  /// Visits every member that persists from step to step (checkpoints,
+  /// src/tdem/io/checkpoint.*): a member added here must be added to this list.
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(m_skin, m_builds, m_offsets, m_partners, m_history, m_conductance, m_x_build, m_r_build);
+  }
+
  private:
   double m_skin;
   long m_builds = 0;

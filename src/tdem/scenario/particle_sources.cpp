@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "tdem/core/error.hpp"
 #include "tdem/core/rng.hpp"
@@ -71,6 +73,24 @@ void add_lattice(Scenario& s, int block) {
   }
 }
 
+/// One radius of the block's distribution; a window that holds almost none of it is the
+/// user's mistake.
+double draw_radius(const Scenario& s, const ParticleBlockConfig& b, const RadiusDistribution& sizes,
+                   Rng& rng) {
+  try {
+    return sizes.sample(rng);
+  } catch (const std::runtime_error&) {
+    throw InputError(
+        s.config.file, b.line, "particles.distribution",
+        fmt::format("no radius of 1e6 draws of the {} distribution (radius_mean "
+                    "{:.6g} m, radius_sd {:.6g}) fell inside [radius_min, "
+                    "radius_max] = [{:.6g}, {:.6g}] m; widen the window or "
+                    "narrow the distribution",
+                    b.distribution == RadiusDistributionKind::normal ? "normal" : "lognormal",
+                    b.radius_mean, b.radius_sd, b.radius_min, b.radius_max));
+  }
+}
+
 void add_random(Scenario& s, int block) {
   const ParticleBlockConfig& b = s.config.particle_blocks[block];
   const int dim = s.config.dimension();
@@ -96,13 +116,19 @@ void add_random(Scenario& s, int block) {
                                  "box or lower count or radius",
                                  b.count, r_mean, fill, packing_limit));
 
-  const long max_tries = b.attempts * b.count;
-  long placed = 0, tries = 0;
+  // attempts x count trials in all, and at most kStallFactor x attempts in a row for one
+  // particle (a box that walls or earlier particles fill gives up at once instead of
+  // trying attempts x count times)
+  constexpr long kStallFactor = 10;
+  const long max_tries = std::min(b.attempts * b.count, s.limits.max_insertion_trials);
+  const long max_stall = kStallFactor * b.attempts;
+  long placed = 0, tries = 0, stall = 0;
   const RadiusDistribution sizes{b.distribution, b.radius_min, b.radius_max, b.radius_mean,
                                  b.radius_sd};
-  double r = sizes.sample(rng);
-  while (placed < b.count && tries < max_tries) {
+  double r = draw_radius(s, b, sizes, rng);
+  while (placed < b.count && tries < max_tries && stall < max_stall) {
     ++tries;
+    ++stall;
     Vec3d x{};
     for (int d = 0; d < dim; ++d) x[d] = rng.uniform(b.box_min[d] + r, b.box_max[d] - r);
     bool ok = true;
@@ -119,16 +145,20 @@ void add_random(Scenario& s, int block) {
     p.entry = placed++;
     grid.insert(static_cast<int>(s.particles.size()), x);
     s.particles.push_back(p);
-    r = sizes.sample(rng);
+    r = draw_radius(s, b, sizes, rng);
+    stall = 0;
   }
   if (placed == b.count) return;
   throw InputError(
       s.config.file, b.line, "particles.count",
       fmt::format("random insertion placed only {} of {} particles after {} "
-                  "attempts ({} per particle); the request would fill {:.2f} of "
+                  "attempts ({} per particle{}); the request would fill {:.2f} of "
                   "the box, and random insertion rarely exceeds ~{} in {}D: enlarge "
                   "the box, lower count or radius, or raise attempts",
-                  placed, b.count, tries, b.attempts, fill, dim == 3 ? "0.35" : "0.5", dim));
+                  placed, b.count, tries, b.attempts,
+                  stall >= max_stall ? fmt::format(", the last {} in a row without a place", stall)
+                                     : std::string(),
+                  fill, dim == 3 ? "0.35" : "0.5", dim));
 }
 
 }  // namespace

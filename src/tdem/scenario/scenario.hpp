@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tdem/core/radius_distribution.hpp"
+#include "tdem/sim/health_limits.hpp"
 #include "tdem/sim/sim_params.hpp"
 #include "tdem/sim/stage_config.hpp"
 #include "tdem/state/material.hpp"
@@ -31,6 +32,8 @@ struct SimulationConfig {
   DampingModel damping_model = DampingModel::calibrated;
   bool rolling_resistance = false;
   std::uint64_t seed = 1;  ///< seeds random particle insertion
+  int dt_line = 0;         ///< line of dt (for messages); 0 when not given
+  int duration_line = 0;   ///< line of duration (for messages); 0 when not given
 };
 
 struct ThermalConfig {
@@ -45,6 +48,7 @@ struct ThermalConfig {
   std::optional<double> contact_radius_correction;  ///< E_real [Pa]
   bool conduction = true;
   int contact_radius_correction_line = 0;  ///< where it is set (for messages)
+  int interval_line = 0;                   ///< line of interval, else of [thermal]; 0 = absent
 };
 
 struct MaterialPairConfig {
@@ -79,6 +83,7 @@ struct ParticleBlockConfig {
   bool fixed_temperature = false;     ///< kFixedTemperature
   double overlap_tolerance = 1e-3;    ///< accepted overlap / smaller radius [-]
   int line = 0;                       ///< line of the [[particles]] header
+  int count_line = 0;  ///< line of what sets the count: positions, counts, count or file
   // list
   std::vector<Vec3d> positions;     ///< [m]
   std::vector<int> position_lines;  ///< scenario line of each position
@@ -134,6 +139,11 @@ struct OutputConfig {
   double energy_interval = 0.0;    ///< [s]; 0 = automatic per stage (docs/INPUT.md)
   double progress_interval = 2.0;  ///< wall-clock [s]; 0 = no progress lines
   double probe_interval = 0.0;     ///< coupled-stage probe sampling [s]; 0 = automatic
+  /// checkpoints (docs/RELIABILITY.md): wall-clock interval [s] (0 = none), every N
+  /// coupled steps and every N relax samples (0 = none); one is also written on a stop
+  double checkpoint_interval = 600.0;
+  long checkpoint_steps = 0;
+  long checkpoint_samples = 0;
   /// relaxation-stage window of the log fit [s since the stage began]; unset = last two
   /// decades of the last relax stage
   std::optional<std::array<double, 2>> fit_window;
@@ -177,6 +187,7 @@ struct ScenarioConfig {
   std::vector<StageContactOverride> stage_contact;
   std::vector<ProbeConfig> probes;
   OutputConfig output;
+  HealthLimits checks;  ///< [checks]: the run's health check (docs/RELIABILITY.md)
 
   int dimension() const { return simulation.dimension; }
   /// index of a material by name, -1 when undefined
@@ -196,8 +207,21 @@ struct ParticleSpec {
   int line = 0;              ///< line in its source (scenario or data file); 0 unknown
 };
 
+/// Bounds on what loading a scenario may take (src/tdem/scenario/scenario_limits.hpp has
+/// the defaults and the checks). A scenario beyond one is refused with an InputError
+/// before the memory or time is spent; the fuzz target lowers them.
+struct LoadLimits {
+  long max_particles = 100'000'000;  ///< in all [[particles]] blocks together
+  /// refuse a scenario whose estimated memory exceeds the machine's physical memory
+  bool check_memory = true;
+  std::uint64_t max_data_file_bytes = 4ULL << 30;  ///< a CSV or LAMMPS dump file [bytes]
+  /// random insertion: most trials of one block (besides its own attempts x count)
+  long max_insertion_trials = 1'000'000'000'000L;
+};
+
 /// A loaded, validated scenario: ready to build a Simulation from.
 struct Scenario {
+  LoadLimits limits;  ///< the bounds it was loaded under
   ScenarioConfig config;
   std::vector<ParticleSpec> particles;
   std::vector<std::string> warnings;  ///< things worth telling the user, not errors

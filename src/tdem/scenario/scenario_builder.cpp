@@ -67,6 +67,7 @@ TimeStepChoice choose_time_step(const Scenario& s) {
   }
   c.dt_rayleigh = cfg.simulation.dt_safety * c.rayleigh_time;
   c.dt_hertz = c.hertz_time / kStepsPerCollision;
+  c.critical_dt = std::min(c.rayleigh_time, c.hertz_time / kMinStepsPerCollision);
   if (cfg.simulation.dt) {
     c.dt = *cfg.simulation.dt;
     c.explicit_dt = true;

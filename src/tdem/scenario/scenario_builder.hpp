@@ -11,14 +11,21 @@ namespace tdem::scenario {
 /// Minimum number of steps per Hertz collision at the scenario's impact speed.
 inline constexpr double kStepsPerCollision = 50.0;
 
+/// Steps per Hertz collision below which an explicit dt is refused as unstable: the
+/// velocity-Verlet limit of the stiffest (tangential) contact mode is near 3.5 steps per
+/// collision, and several contacts on one particle lower it further.
+inline constexpr double kMinStepsPerCollision = 10.0;
+
 struct TimeStepChoice {
   double dt = 0.0;             ///< the step used [s]
   double rayleigh_time = 0.0;  ///< T_R of the smallest particle [s]
   double hertz_time = 0.0;     ///< t_c of the shortest collision at impact_speed [s]
   double dt_rayleigh = 0.0;    ///< dt_safety * T_R [s]
   double dt_hertz = 0.0;       ///< t_c / kStepsPerCollision [s]
-  bool explicit_dt = false;    ///< dt was given in the scenario
-  std::string limited_by;      ///< "explicit", "rayleigh" or "hertz"
+  /// the stable limit of an explicit dt, min(T_R, t_c / kMinStepsPerCollision) [s]
+  double critical_dt = 0.0;
+  bool explicit_dt = false;  ///< dt was given in the scenario
+  std::string limited_by;    ///< "explicit", "rayleigh" or "hertz"
 };
 
 /// Particle mass [kg] of radius r [m] under the scenario's mass model.

@@ -1,6 +1,8 @@
 #pragma once
 // Geometry checks of a scenario's particles (overlaps, walls) and the spatial hash that
 // both the checks and random insertion use.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -42,10 +44,14 @@ class SpatialHash {
   }
 
  private:
+  /// Integer cell coordinates, clamped to +-2^52 so that far or tiny-celled points (1e100
+  /// m, cells of 1e-100 m) convert without overflow; clamped points share edge cells.
   std::array<long, 3> coords(const Vec3d& x) const {
-    return {static_cast<long>(std::floor(x[0] / m_cell)),
-            static_cast<long>(std::floor(x[1] / m_cell)),
-            static_cast<long>(std::floor(x[2] / m_cell))};
+    constexpr double kMax = 4503599627370496.0;  // 2^52
+    const auto c = [&](double v) {
+      return static_cast<long>(std::clamp(std::floor(v / m_cell), -kMax, kMax));
+    };
+    return {c(x[0]), c(x[1]), c(x[2])};
   }
   static std::uint64_t key(const std::array<long, 3>& c) {
     const auto u = [](long v) { return static_cast<std::uint64_t>(v) & 0x1fffffULL; };

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,7 +11,9 @@
 
 #include "tdem/core/error.hpp"
 #include "tdem/scenario/particle_sources.hpp"
+#include "tdem/scenario/scenario_builder.hpp"
 #include "tdem/scenario/scenario_checks.hpp"
+#include "tdem/scenario/scenario_limits.hpp"
 #include "tdem/scenario/scenario_sections.hpp"
 #include "tdem/scenario/scenario_stages.hpp"
 #include "tdem/scenario/scenario_table.hpp"
@@ -54,7 +58,9 @@ void read_simulation(TableReader& r, SimulationConfig& s, bool has_stages) {
            "is not used when the scenario has [[stage]] blocks: each stage sets its own "
            "duration (remove this key)");
   if (!has_stages) s.duration = r.required_number("duration", Range::positive("duration"));
+  if (!has_stages) s.duration_line = r.line_of("duration");
   s.dt = r.optional_number("dt", Range::positive("dt"));
+  if (s.dt) s.dt_line = r.line_of("dt");
   s.dt_safety = r.number("dt_safety", 0.2, Range::left_open(0.0, 1.0, "dt_safety"));
   s.impact_speed = r.number("impact_speed", 1.0, Range::positive("impact_speed"));
   Vec3d g{};
@@ -91,6 +97,7 @@ void read_thermal(TableReader& r, ThermalConfig& t) {
   t.reference_temperature = r.number("reference_temperature", t.initial_temperature,
                                      Range::positive("reference_temperature"));
   t.interval = static_cast<int>(r.integer("interval", 1, 1, 1'000'000'000));
+  t.interval_line = r.line_of("interval");
   t.substep = r.boolean("substep", false);
   t.contact_radius_correction =
       r.optional_number("contact_radius_correction", Range::positive("E_real"));
@@ -203,12 +210,41 @@ void check_count(TableReader& r, const char* key, double interval, double span, 
                             interval, span / interval, what, span, key, span / most));
 }
 
+/// [checks]: the health check's limits (docs/RELIABILITY.md); 0 switches a check off.
+void read_checks(TableReader& r, const ScenarioConfig& cfg, HealthLimits& h) {
+  h.max_overlap_ratio =
+      r.number("max_overlap_ratio", h.max_overlap_ratio, Range::closed(0.0, 2.0, "ratio"));
+  h.energy_growth = r.number("energy_growth", h.energy_growth, Range::closed(0.0, 1.0, "fraction"));
+  if (h.energy_growth > 0.0 && h.energy_growth < 1e-8)
+    r.fail("energy_growth", "expected 0 (off) or 1e-8 <= energy_growth <= 1");
+  h.domain_margin = r.number("domain_margin", h.domain_margin, Range::non_negative("margin"));
+  h.check_domain = r.boolean("check_domain", h.check_domain);
+  h.interval = r.integer("interval", h.interval, 1, 1L << 40);
+  if (r.has("domain_box")) {
+    const int d = cfg.dimension();
+    const auto b = r.number_list("domain_box", Range::any("coordinate"));
+    if (static_cast<int>(b.size()) != 2 * d)
+      r.fail("domain_box", fmt::format("expected {} numbers [min x, y{}, max x, y{}] in m", 2 * d,
+                                       d == 3 ? ", z" : "", d == 3 ? ", z" : ""));
+    std::array<double, 6> box{};
+    for (int k = 0; k < d; ++k) {
+      box[k] = b[k];
+      box[3 + k] = b[d + k];
+      if (!(b[d + k] > b[k])) r.fail("domain_box", "expected min < max on every axis");
+    }
+    h.domain_box = box;
+  }
+}
+
 void read_output(TableReader& r, const ScenarioConfig& cfg, OutputConfig& o) {
   o.snapshot_interval = r.number("snapshot_interval", 0.0, Range::non_negative("interval"));
   o.vtk = r.boolean("vtk", true);
   o.energy_interval = r.number("energy_interval", 0.0, Range::non_negative("interval"));
   o.progress_interval = r.number("progress_interval", 2.0, Range::non_negative("interval"));
   o.probe_interval = r.number("probe_interval", 0.0, Range::non_negative("interval"));
+  o.checkpoint_interval = r.number("checkpoint_interval", 600.0, Range::non_negative("interval"));
+  o.checkpoint_steps = r.integer("checkpoint_steps", 0, 0, 1L << 40);
+  o.checkpoint_samples = r.integer("checkpoint_samples", 0, 0, 1L << 40);
   const double span = coupled_time(cfg);
   check_count(r, "snapshot_interval", o.snapshot_interval, span, 1e5, "snapshots");
   check_count(r, "energy_interval", o.energy_interval, span, 1e6, "rows");
@@ -242,6 +278,45 @@ void read_output(TableReader& r, const ScenarioConfig& cfg, OutputConfig& o) {
   }
 }
 
+/// Line of the first byte >= 0x80 outside a string or a comment, 0 when there is none.
+/// TOML allows non-ASCII characters only inside strings and comments, and toml++ 3.3
+/// reaches __builtin_unreachable (undefined behaviour) on some of them elsewhere
+/// (is_non_ascii_horizontal_whitespace, e.g. U+01DD after a number), so they are refused
+/// before it sees them. Found by the fuzzer (tests/fuzz).
+int non_ascii_outside_strings(std::string_view t) {
+  const std::size_t n = t.size();
+  const auto at = [&](std::size_t k, std::string_view s) { return t.substr(k, s.size()) == s; };
+  int line = 1;
+  std::size_t k = 0;
+  while (k < n) {
+    const char c = t[k];
+    if (c == '\n') {
+      ++line;
+      ++k;
+    } else if (c == '#') {  // a comment, to the end of the line
+      while (k < n && t[k] != '\n') ++k;
+    } else if (at(k, "\"\"\"") || at(k, "'''")) {  // a multi-line string
+      const std::string_view delimiter = t.substr(k, 3);
+      k += 3;
+      while (k < n && !at(k, delimiter)) {
+        if (c == '"' && t[k] == '\\' && k + 1 < n) ++k;  // an escaped character
+        if (t[k] == '\n') ++line;
+        ++k;
+      }
+      k = std::min(n, k + 3);
+      while (k < n && t[k] == c) ++k;    // up to two quotes of content before the delimiter
+    } else if (c == '"' || c == '\'') {  // a one-line string
+      ++k;
+      while (k < n && t[k] != c && t[k] != '\n') k += (c == '"' && t[k] == '\\') ? 2 : 1;
+      if (k < n && t[k] == c) ++k;
+    } else {
+      if (static_cast<unsigned char>(c) >= 0x80) return line;
+      ++k;
+    }
+  }
+  return 0;
+}
+
 void check_text(std::string_view text, const std::string& name) {
   int line = 1;
   for (std::size_t k = 0; k < text.size(); ++k) {
@@ -253,6 +328,10 @@ void check_text(std::string_view text, const std::string& name) {
   }
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
     throw InputError(name, 1, "", "the file is empty");
+  if (const int at = non_ascii_outside_strings(text); at > 0)
+    throw InputError(name, at, "",
+                     "syntax error: a non-ASCII character outside a string or comment; TOML "
+                     "keys, numbers and other values are ASCII (quote the text, or remove it)");
 }
 
 }  // namespace
@@ -278,20 +357,30 @@ std::string read_text_file(const std::string& path, const char* what) {
     throw InputError(path, 0, "", fmt::format("is a directory, not a {}", what));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", fmt::format("cannot open the {} for reading", what));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // read in chunks up to the limit: a device or pipe (/dev/zero) must not fill the memory
+  std::string text;
+  std::array<char, 1 << 16> chunk;
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxScenarioFileBytes)
+      throw InputError(path, 0, "",
+                       fmt::format("the {} is larger than {} bytes ({}); this is not a scenario",
+                                   what, kMaxScenarioFileBytes,
+                                   format_bytes(static_cast<double>(kMaxScenarioFileBytes))));
+  }
+  return text;
 }
 
 Scenario load_scenario_text(std::string_view text, const std::string& name,
-                            const std::string& base_dir) {
+                            const std::string& base_dir, const LoadLimits& limits) {
   const toml::table root = parse_toml_text(text, name);
-  return load_scenario_table(root, name, base_dir);
+  return load_scenario_table(root, name, base_dir, limits);
 }
 
 Scenario load_scenario_table(const toml::table& root, const std::string& name,
-                             const std::string& base_dir) {
+                             const std::string& base_dir, const LoadLimits& limits) {
   Scenario s;
+  s.limits = limits;
   ScenarioConfig& cfg = s.config;
   cfg.file = name;
   cfg.base_dir = base_dir;
@@ -367,12 +456,25 @@ Scenario load_scenario_table(const toml::table& root, const std::string& name,
     read_output(r, cfg, cfg.output);
     r.finish();
   }
+  if (const toml::table* checks = top.table("checks")) {
+    TableReader r(*checks, name, "checks");
+    read_checks(r, cfg, cfg.checks);
+    r.finish();
+  }
   top.finish();
 
-  for (std::size_t b = 0; b < cfg.particle_blocks.size(); ++b)
-    generate_block_particles(s, static_cast<int>(b));
+  check_planned_particles(s);
+  for (std::size_t b = 0; b < cfg.particle_blocks.size(); ++b) {
+    const int block = static_cast<int>(b);
+    const bool from_file = planned_particle_count(cfg.particle_blocks[b]) < 0;
+    if (from_file) check_data_file(s, block);
+    generate_block_particles(s, block);
+    if (from_file) check_generated_particles(s, block);
+  }
   apply_regions(s);
+  check_particle_values(s);
   check_particles(s);
+  check_time_step(s, choose_time_step(s));
   return s;
 }
 

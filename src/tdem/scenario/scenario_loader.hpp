@@ -14,6 +14,6 @@ Scenario load_scenario_file(const std::string& path);
 
 /// The same from text in memory: name is used in messages, base_dir resolves data files.
 Scenario load_scenario_text(std::string_view text, const std::string& name,
-                            const std::string& base_dir);
+                            const std::string& base_dir, const LoadLimits& limits = {});
 
 }  // namespace tdem::scenario

@@ -12,6 +12,7 @@ constexpr long kMaxParticles = 100'000'000;
 
 void read_list(TableReader& r, int dim, ParticleBlockConfig& b) {
   b.positions = r.vector_list("positions", dim, &b.position_lines);
+  b.count_line = r.line_of("positions");
   if (b.positions.empty())
     r.fail("positions",
            fmt::format("is required: an array of [x, y{}] centres [m]", dim == 3 ? ", z" : ""));
@@ -42,6 +43,7 @@ void read_data_file(TableReader& r, const ScenarioConfig& cfg, ParticleBlockConf
   namespace fs = std::filesystem;
   b.file = r.required_string("file");
   b.file_line = r.line_of("file");
+  b.count_line = b.file_line;
   const fs::path p(b.file);
   b.path = p.is_absolute() ? p.string() : (fs::path(cfg.base_dir) / p).lexically_normal().string();
 }
@@ -52,6 +54,7 @@ void read_lattice(TableReader& r, int dim, ParticleBlockConfig& b) {
     r.fail("counts",
            fmt::format("is required: particles per axis, [nx, ny{}]", dim == 3 ? ", nz" : ""));
   const auto counts = r.integer_list("counts", 1, 1'000'000);
+  b.count_line = r.line_of("counts");
   if (static_cast<int>(counts.size()) != dim)
     r.fail("counts",
            fmt::format("expected {} counts (dimension = {}), got {}", dim, dim, counts.size()));
@@ -76,6 +79,7 @@ void read_random(TableReader& r, int dim, ParticleBlockConfig& b) {
                                     b.box_max[d], b.box_min[d]));
   b.count = r.integer("count", 0, 1, kMaxParticles);
   if (!r.has("count")) r.fail("count", "is required (number of particles to insert, >= 1)");
+  b.count_line = r.line_of("count");
   const bool has_radius = r.has("radius");
   const bool has_range = r.has("radius_min") || r.has("radius_max");
   if (has_radius == has_range)

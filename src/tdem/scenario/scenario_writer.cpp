@@ -300,6 +300,9 @@ std::string resolved_scenario_toml(const ScenarioConfig& cfg) {
   w.line("energy_interval", num(cfg.output.energy_interval));
   w.line("progress_interval", num(cfg.output.progress_interval));
   w.line("probe_interval", num(cfg.output.probe_interval));
+  w.line("checkpoint_interval", num(cfg.output.checkpoint_interval));
+  w.line("checkpoint_steps", std::to_string(cfg.output.checkpoint_steps));
+  w.line("checkpoint_samples", std::to_string(cfg.output.checkpoint_samples));
   w.line("relax_snapshots_per_decade", num(cfg.output.relax_snapshots_per_decade));
   if (cfg.output.fit_rise) {
     w.line("fit_window", quote("rise"));
@@ -307,6 +310,19 @@ std::string resolved_scenario_toml(const ScenarioConfig& cfg) {
            num_list({cfg.output.fit_rise_fractions[0], cfg.output.fit_rise_fractions[1]}));
   } else if (cfg.output.fit_window) {
     w.line("fit_window", num_list({(*cfg.output.fit_window)[0], (*cfg.output.fit_window)[1]}));
+  }
+  const HealthLimits& h = cfg.checks;
+  w.header("[checks]");
+  w.line("max_overlap_ratio", num(h.max_overlap_ratio));
+  w.line("energy_growth", num(h.energy_growth));
+  w.line("domain_margin", num(h.domain_margin));
+  w.line("check_domain", boolean(h.check_domain));
+  w.line("interval", std::to_string(h.interval));
+  if (h.domain_box) {
+    std::vector<double> box;
+    for (int k = 0; k < dim; ++k) box.push_back((*h.domain_box)[k]);
+    for (int k = 0; k < dim; ++k) box.push_back((*h.domain_box)[3 + k]);
+    w.line("domain_box", num_list(box));
   }
   return w.text;
 }

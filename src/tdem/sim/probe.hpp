@@ -33,6 +33,11 @@ class Probe {
   /// sum_i C_i T_i / sum_i C_i over the members, from per-particle T [K].
   double temperature(const std::vector<double>& temperature) const;
 
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(m_name, m_members, m_weight, m_total);
+  }
+
  private:
   std::string m_name;
   std::vector<std::uint32_t> m_members;

@@ -5,6 +5,7 @@
 
 #include "tdem/neighbor/neighbor_list.hpp"
 #include "tdem/sim/energy_ledger.hpp"
+#include "tdem/sim/pair_chunk.hpp"
 #include "tdem/sim/sim_params.hpp"
 #include "tdem/state/material.hpp"
 #include "tdem/state/particle_store.hpp"
@@ -101,9 +102,28 @@ class Simulation {
   /// generators that place particles by hand).
   void clear_wall_history();
 
+  /// Visits every member that persists from step to step, particles, walls and the
+  /// neighbour list included, so that a checkpoint restores the run bit for bit
+  /// (src/tdem/io/checkpoint.*). Scratch rebuilt in each force evaluation is not listed;
+  /// a persistent member added to this class must be added here.
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(particles, walls, m_list, m_wall_candidates, m_wall_point_build, m_wall_builds,
+       m_any_fixed_motion, m_single_material, m_wall_history, m_wall_conductance, m_wall_flux,
+       m_wall_force_old, m_conductance_sum, m_t0, m_datum, m_time, m_steps, m_thermal_substeps,
+       m_initial_energy, m_dissipated, m_friction_heat, m_damping_heat, m_mindlin_work,
+       m_external_wall_heat, m_heat_thermostats, m_elastic, m_stats);
+    m_split_builds = -1;  // the thread split follows the restored list
+  }
+
  private:
   void compute_forces(double dt_history);
-  void pair_kernel(double dt_history);
+  void pair_kernel(double dt_history);  // simulation_pairs.cpp
+  /// No rolling resistance: the chunked, vectorised contact law (single_material < 0:
+  /// several materials, constants per pair).
+  void pair_kernel_chunked(double dt_history, bool any_fixed, int single_material);
+  /// Any case: the fused scalar loop over evaluate_contact (single_material < 0: several).
+  void pair_kernel_reference(double dt_history, bool any_fixed, int single_material);
   void wall_kernel(double dt_history);
   void update_temperatures(double dt_thermal);
   /// Per-wall candidate lists: every particle that may touch the wall before the next
@@ -142,6 +162,8 @@ class Simulation {
   std::vector<Hot> m_hot;
   std::vector<std::vector<Acc>> m_acc;  // per thread, per particle
   std::vector<Tally> m_tally;           // per thread
+  std::vector<PairChunk<D>> m_chunks;   // per thread: the vectorised kernel's buffers
+  std::vector<PairChunkParams> m_pair_table;  // per material pair (a * n + b)
   std::vector<std::uint32_t> m_row_split;  // rows of thread t: [split[t], split[t+1])
   long m_split_builds = -1;
   std::vector<std::vector<std::uint32_t>> m_wall_candidates;  // per wall, ascending

@@ -33,6 +33,14 @@ struct ParticleStore {
   std::vector<std::uint8_t> flags;  ///< ParticleFlag bits
 
   std::size_t size() const { return x.size(); }
+
+  /// Visits every field (checkpoints, src/tdem/io/checkpoint.*): a field added to the
+  /// store must be added here.
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(id, x, v, w, f, torque, radius0, radius, mass, inertia, temperature, heat_rate,
+       heat_pending, heat_capacity, material, flags);
+  }
   bool fixed_motion(std::size_t i) const { return flags[i] & kFixedMotion; }
   bool fixed_temperature(std::size_t i) const { return flags[i] & kFixedTemperature; }
 

@@ -11,6 +11,7 @@
 #include <limits>
 #include <vector>
 
+#include "tdem/core/archive.hpp"
 #include "tdem/core/error.hpp"
 #include "tdem/io/run_directory.hpp"
 #include "tdem/io/run_log.hpp"
@@ -70,6 +71,10 @@ io::RunSchedule make_schedule(const scenario::ScenarioConfig& cfg, const RunOpti
   for (const StageConfig& st : cfg.stages)  // the last fill stage's box measures the bed
     if (st.kind == StageKind::fill && st.measure_box) s.measure_box = st.measure_box;
   s.stop = opt.stop;
+  s.checkpoint_interval = cfg.output.checkpoint_interval;
+  s.checkpoint_steps = cfg.output.checkpoint_steps;
+  s.checkpoint_samples = cfg.output.checkpoint_samples;
+  s.health = cfg.checks;
   return s;
 }
 
@@ -96,6 +101,13 @@ std::vector<io::ProbeSummary> fit_probes(const io::ProbeRecorder& probes,
   if (cfg.output.fit_rise) return probes.analyse_rise(stage, cfg.output.fit_rise_fractions);
   if (cfg.output.fit_window && (stage >= 0 || !relax_planned)) window = *cfg.output.fit_window;
   return probes.analyse(stage, window[0], window[1]);
+}
+
+template <class T>
+std::string archive_bytes(const T& value) {
+  ArchiveWriter out;
+  out(value);
+  return out.bytes();
 }
 
 template <int D>
@@ -226,15 +238,18 @@ void report_end(io::RunObserver<D>& observer, const io::RunSummary& summary,
 /// 0), and the scenario's own returns when it ends.
 template <int D>
 void run_planned_stages(const scenario::ScenarioConfig& cfg, Simulation<D>& sim,
-                        StageObserver<D>& observer) {
-  for (std::size_t k = 0; k < cfg.stages.size(); ++k) {
+                        StageObserver<D>& observer, StageProgress resumed) {
+  for (std::size_t k = static_cast<std::size_t>(resumed.stage); k < cfg.stages.size(); ++k) {
+    StageProgress progress;
+    progress.stage = static_cast<int>(k);
+    if (static_cast<int>(k) == resumed.stage) progress = std::move(resumed);
     const scenario::StageContactOverride* contact =
         k < cfg.stage_contact.size() && cfg.stage_contact[k].any() ? &cfg.stage_contact[k]
                                                                    : nullptr;
     StageResult result;
     bool ok = true;
     if (!contact) {
-      ok = run_stage(cfg.stages[k], sim, observer, result);
+      ok = run_stage(cfg.stages[k], sim, observer, result, progress);
     } else {
       MaterialTable own = sim.materials;
       const bool rolling = sim.params.contact.rolling_resistance;
@@ -242,7 +257,7 @@ void run_planned_stages(const scenario::ScenarioConfig& cfg, Simulation<D>& sim,
       if (contact->rolling_friction && *contact->rolling_friction > 0.0)
         sim.params.contact.rolling_resistance = true;
       try {
-        ok = run_stage(cfg.stages[k], sim, observer, result);
+        ok = run_stage(cfg.stages[k], sim, observer, result, progress);
       } catch (...) {
         sim.materials = own;
         sim.params.contact.rolling_resistance = rolling;
@@ -286,9 +301,10 @@ template <int D>
 RunResult run_in(const scenario::Scenario& sc, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto& cfg = sc.config;
+  const bool resuming = !opt.resume.empty();
   io::RunLog log(opt.quiet ? nullptr : &std::cout, opt.prefix);
   const scenario::TimeStepChoice step = scenario::choose_time_step(sc);
-  report_start<D>(log, sc, step, opt.label);
+  if (!resuming) report_start<D>(log, sc, step, opt.label);
 
   Simulation<D> sim;
   scenario::build_simulation<D>(sc, step, sim);
@@ -297,12 +313,16 @@ RunResult run_in(const scenario::Scenario& sc, const RunOptions& opt) {
   check_thermal_step(sc, step, sim);
   const double thermal_dt = step.dt * cfg.thermal.interval;
   const double limit = sim.thermal_step_limit();
-  log.line(fmt::format("  thermal: {}, explicit limit {:.4g} s, thermal step {:.4g} s",
-                       sim.params.thermal ? "on" : "off", limit, thermal_dt));
+  if (!resuming)
+    log.line(fmt::format("  thermal: {}, explicit limit {:.4g} s, thermal step {:.4g} s",
+                         sim.params.thermal ? "on" : "off", limit, thermal_dt));
 
-  const io::RunDirectory dir = io::RunDirectory::create(opt.out, opt.force);
-  log.line(fmt::format("  writing to {}", dir.path().string()));
-  dir.write_file("scenario.resolved.toml", scenario::resolved_scenario_toml(cfg));
+  const io::RunDirectory dir = resuming ? io::RunDirectory::open_existing(opt.out)
+                                        : io::RunDirectory::create(opt.out, opt.force);
+  if (!resuming) {
+    log.line(fmt::format("  writing to {}", dir.path().string()));
+    dir.write_file("scenario.resolved.toml", scenario::resolved_scenario_toml(cfg));
+  }
 
   RunResult out;
   out.dir = dir.path();
@@ -317,15 +337,37 @@ RunResult run_in(const scenario::Scenario& sc, const RunOptions& opt) {
   summary.rayleigh_time = step.rayleigh_time;
   summary.hertz_time = step.hertz_time;
   summary.impact_speed = cfg.simulation.impact_speed;
-  const double initial_magnitude = io::ledger_magnitude(sim.ledger());
+  summary.energy_scale = io::ledger_magnitude(sim.ledger());  // at the start; see below
 
   io::ProbeRecorder probes(probe_specs(cfg), D);
-  const io::RunSchedule schedule = make_schedule(cfg, opt);
+  io::RunSchedule schedule = make_schedule(cfg, opt);
+  schedule.checkpoints = opt.checkpoints;
+  if (opt.checkpoint_interval >= 0.0) schedule.checkpoint_interval = opt.checkpoint_interval;
+  CheckpointIdentity identity{TDEM_VERSION, opt.scenario_path, opt.scenario_hash, opt.label,
+                              sim.thread_count()};
+  schedule.checkpoint_meta = archive_bytes(identity);
   io::RunObserver<D> observer(dir, log, summary, probes, schedule);
+  StageProgress progress;
+  if (resuming) {
+    // the state of the checkpoint replaces what set-up made (the set-up still checks the
+    // scenario and sizes the scratch)
+    try {
+      ArchiveReader in(opt.resume.data(), opt.resume.size());
+      std::string identity_bytes;
+      in(identity_bytes, progress, sim, observer);
+      if (!in.at_end()) throw ArchiveError("checkpoint data has trailing bytes");
+    } catch (const ArchiveError& e) {
+      throw InputError(opt.out, 0, "--resume",
+                       std::string(e.what()) + " (written by another tdem version?)");
+    }
+    observer.say(fmt::format("resumed from {} at step {}, t = {:.6g} s (stage {}/{})",
+                             (dir.path() / "checkpoint.bin").string(), sim.step_count(),
+                             sim.time(), progress.stage + 1, cfg.stages.size()));
+  }
   int code = kExitOk;
   try {
-    observer.start(sim);
-    run_planned_stages(cfg, sim, observer);
+    if (!resuming) observer.start(sim);
+    run_planned_stages(cfg, sim, observer, std::move(progress));
     if (opt.stop && opt.stop()) {
       summary.status = "interrupted";
       summary.message =
@@ -338,17 +380,41 @@ RunResult run_in(const scenario::Scenario& sc, const RunOptions& opt) {
     summary.message = e.what();
     code = kExitNumerical;
     observer.abort_stage(sim, "numerical error");
+  } catch (const OutputError& e) {
+    summary.status = "output_error";
+    summary.message = e.what();
+    code = kExitOutputError;
+    observer.abort_stage(sim, "output error");
   }
-  observer.finish(sim);
+  // Outputs are written even after a failed write (the disk may have room again for the
+  // small ones); a second failure is reported, and earlier files stay as they were.
+  auto write_outputs = [&](auto&& write) {
+    try {
+      write();
+    } catch (const OutputError& e) {
+      observer.say(std::string("tdem: error: ") + e.what(), true);
+      if (code == kExitOk) {
+        summary.status = "output_error";
+        summary.message = e.what();
+        code = kExitOutputError;
+      }
+    }
+  };
+  write_outputs([&] { observer.finish(sim); });
   if (code != kExitOk) observer.say("tdem: run stopped: " + summary.message, true);
+  if (code != kExitOk && observer.last_checkpoint_step() >= 0)
+    observer.say(fmt::format("  the last checkpoint is of step {}: continue with `tdem run "
+                             "--resume {}`",
+                             observer.last_checkpoint_step(), dir.path().string()),
+                 true);
 
   summarize_state(sim, observer, schedule, summary);
   if (code == kExitOk) summary.conductivity = measure_conductivity(sim, schedule);
-  summary.energy_scale = std::max(initial_magnitude, io::ledger_magnitude(summary.ledger));
+  summary.energy_scale = std::max(summary.energy_scale, io::ledger_magnitude(summary.ledger));
   if (probes.size() > 0) summary.probes = fit_probes(probes, observer, cfg, sim.time());
   report_end(observer, summary, probes, dir.path().string());
-  dir.write_file("summary.json", io::summary_json(summary));
-  dir.write_file("run.log", log.text());
+  write_outputs([&] { dir.write_file("summary.json", io::summary_json(summary)); });
+  write_outputs([&] { dir.write_file("run.log", log.text()); });
   out.exit_code = code;
   out.wall_clock =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -356,6 +422,20 @@ RunResult run_in(const scenario::Scenario& sc, const RunOptions& opt) {
 }
 
 }  // namespace
+
+CheckpointIdentity checkpoint_identity(const std::string& payload, const std::string& file) {
+  CheckpointIdentity id;
+  try {
+    ArchiveReader in(payload.data(), payload.size());
+    std::string bytes;
+    in(bytes);
+    ArchiveReader inner(bytes.data(), bytes.size());
+    inner(id);
+  } catch (const ArchiveError& e) {
+    throw InputError(file, 0, "--resume", e.what());
+  }
+  return id;
+}
 
 void check_scenario(const scenario::Scenario& sc) {
   sc.config.dimension() == 2 ? check_in<2>(sc) : check_in<3>(sc);
@@ -367,7 +447,7 @@ double estimated_cost(const scenario::Scenario& sc) {
 }
 
 RunResult run_scenario(const scenario::Scenario& sc, const RunOptions& opt) {
-  io::RunDirectory::check(opt.out, opt.force);
+  if (opt.resume.empty()) io::RunDirectory::check(opt.out, opt.force);
   return sc.config.dimension() == 2 ? run_in<2>(sc, opt) : run_in<3>(sc, opt);
 }
 

@@ -6,6 +6,7 @@
 // A run touches nothing but its own Simulation, folder and log, so several may run at once
 // on different threads.
 #include <filesystem>
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -26,7 +27,32 @@ struct RunOptions {
   std::function<bool()> stop;  ///< polled between steps; true ends the run (status interrupted)
   /// a short name of the cause stop() reports, for the summary message ("signal 2")
   std::function<std::string()> stop_reason;
+  /// write DIR/checkpoint.bin on the scenario's schedule and on a stop (tdem run)
+  bool checkpoints = false;
+  double checkpoint_interval = -1.0;  ///< [s wall clock]; < 0: the scenario's
+  /// recorded in each checkpoint: the scenario file (absolute; empty: the embedded
+  /// default) and the FNV-1a hash of its text, checked by --resume
+  std::string scenario_path;
+  std::uint64_t scenario_hash = 0;
+  /// a checkpoint's payload (io::read_checkpoint_file) to continue; empty: a new run
+  std::string resume;
 };
+
+/// Who wrote a checkpoint: the first record of its payload.
+struct CheckpointIdentity {
+  std::string version;        ///< tdem version
+  std::string scenario_path;  ///< absolute; empty: the embedded default scenario
+  std::uint64_t scenario_hash = 0;
+  std::string label;          ///< the scenario's name in messages
+  int threads = 1;            ///< engine threads of the run (bitwise continuation needs the same)
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(version, scenario_path, scenario_hash, label, threads);
+  }
+};
+
+/// The identity at the head of a checkpoint payload; throws InputError when damaged.
+CheckpointIdentity checkpoint_identity(const std::string& payload, const std::string& file);
 
 struct RunResult {
   int exit_code = 0;  ///< kExitOk, kExitNumerical or kExitInterrupted

@@ -15,6 +15,8 @@ class ExplicitRelaxation : public RelaxationSolver {
   void advance_to(std::vector<double>& temperature, double t_end) override;
   /// The nominal step safety * explicit_step_limit() [s] (+inf when nothing conducts).
   double step() const { return m_step; }
+  void save(ArchiveWriter& out) const override { out(m_stats, m_time); }
+  void load(ArchiveReader& in) override { in(m_stats, m_time); }
 
  private:
   ExplicitOptions m_options;

@@ -25,9 +25,18 @@ class ImplicitRelaxation : public RelaxationSolver {
   void advance_to(std::vector<double>& temperature, double t_end) override;
   /// The nominal step the next full step will take [s].
   double nominal_step() const { return m_nominal; }
+  void save(ArchiveWriter& out) const override {
+    const_cast<ImplicitRelaxation*>(this)->persist(out);
+  }
+  void load(ArchiveReader& in) override { persist(in); }
 
  private:
   void take_step(std::vector<double>& temperature, double h);
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(m_stats, m_time, m_nominal, m_previous, m_older, m_previous_heat, m_rate, m_rhs, m_delta,
+       m_previous_delta, m_older_delta, m_last);
+  }
 
   ImplicitOptions m_options;
   ReducedSystem m_system;

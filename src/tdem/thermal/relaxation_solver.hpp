@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "tdem/core/archive.hpp"
 #include "tdem/thermal/conductance_graph.hpp"
 #include "tdem/thermal/reduced_system.hpp"
 
@@ -60,6 +61,11 @@ class RelaxationSolver {
   double time() const { return m_time; }
   const RelaxationStats& stats() const { return m_stats; }
   const ConductanceGraph& graph() const { return m_graph; }
+
+  /// Checkpoints (src/tdem/io/checkpoint_*): the state that evolves as the solver advances
+  /// (time, counters, step history). load() expects a solver built on the same graph.
+  virtual void save(ArchiveWriter& out) const = 0;
+  virtual void load(ArchiveReader& in) = 0;
 
  protected:
   explicit RelaxationSolver(ConductanceGraph graph);

@@ -33,6 +33,13 @@ struct Wall {
   Vec<D> force{};          ///< force the particles exert on the wall in the last step [N]
   int contacts = 0;        ///< particles touching in the last step
 
+  /// Visits every field (checkpoints, src/tdem/io/checkpoint.*).
+  template <class Archive>
+  void persist(Archive& ar) {
+    ar(name, kind, point, normal, radius, material, velocity, mass, held, thermal, temperature,
+       heat_flux, heat, work, force, contacts);
+  }
+
   /// Overlap [m] of a sphere (centre c, radius r) with the wall and the unit normal from the
   /// particle towards the wall. Returns false when they do not touch.
   bool touch(const Vec<D>& c, double r, double& delta, Vec<D>& n) const {
