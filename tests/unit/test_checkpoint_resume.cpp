@@ -3,7 +3,11 @@
 // outputs as an uninterrupted run; damaged checkpoints are refused; a checkpoint that cannot
 // be written stops the run with exit 4 and leaves the last good one as it was.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
 
 #include <filesystem>
 #include <fstream>
@@ -234,6 +238,46 @@ TEST(ResumeCommand, ContinuesFromTheFolderAndRefusesAChangedScenario) {
   fs::create_directory(dir.file("empty"));
   EXPECT_EQ(tdem(dir, "run --resume \"" + dir.file("empty") + "\""), 2);
   EXPECT_NE(read_text(dir.file("tdem.out")).find("no checkpoint here"), std::string::npos);
+}
+
+/// Ctrl-C in the middle of the default run: exit 130 with a checkpoint and the outputs;
+/// --resume then ends with the probe series of an uninterrupted run.
+TEST(ResumeCommand, SigintWritesACheckpointAndTheRunContinuesBitForBit) {
+  ScratchDir dir;
+  const std::string whole = dir.file("whole");
+  ASSERT_EQ(tdem(dir, "run --out \"" + whole + "\" --no-plots"), 0);
+  const std::string out = dir.file("stopped");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string log = dir.file("stopped.out");
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    execl(TDEM_BINARY, TDEM_BINARY, "run", "--out", out.c_str(), "--no-plots",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // wait until the run is under way (its first outputs exist), then interrupt it
+  for (int k = 0; k < 600 && !fs::exists(fs::path(out) / "energy.csv"); ++k) usleep(50000);
+  usleep(1000000);
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 130) << read_text(dir.file("stopped.out"));
+  ASSERT_TRUE(fs::exists(fs::path(out) / "checkpoint.bin"));
+  const auto summary =
+      nlohmann::json::parse(read_text((fs::path(out) / "summary.json").string()));
+  EXPECT_EQ(summary["status"], "interrupted");
+  EXPECT_NE(read_text(dir.file("stopped.out")).find("--resume"), std::string::npos);
+  ASSERT_EQ(tdem(dir, "run --resume \"" + out + "\" --no-plots"), 0)
+      << read_text(dir.file("tdem.out"));
+  EXPECT_EQ(read_text((fs::path(out) / "probes.csv").string()),
+            read_text((fs::path(whole) / "probes.csv").string()));
+  EXPECT_EQ(read_text((fs::path(out) / "energy.csv").string()),
+            read_text((fs::path(whole) / "energy.csv").string()));
+  EXPECT_EQ(summary_without_clock(out), summary_without_clock(whole));
 }
 
 }  // namespace
