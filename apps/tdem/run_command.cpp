@@ -28,7 +28,7 @@ namespace {
 struct RunOptions {
   std::string scenario;  // empty: the embedded default
   std::string out;
-  std::string resume;    // a run folder to continue from its checkpoint
+  std::string resume;                 // a run folder to continue from its checkpoint
   double checkpoint_interval = -1.0;  // [s wall clock]; < 0: the scenario's
   bool force = false;
   bool no_plots = false;
@@ -41,7 +41,9 @@ std::string file_text(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-std::uint64_t text_hash(const std::string& text) { return io::fnv1a64(text.data(), text.size()); }
+std::uint64_t text_hash(const std::string& text) {
+  return io::fnv1a64(text.data(), text.size());
+}
 
 /// --resume DIR: the checkpoint, the scenario it names (unchanged since), the thread count.
 void prepare_resume(const RunOptions& opt, scenario::Scenario& sc, study::RunOptions& run) {

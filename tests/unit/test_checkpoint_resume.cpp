@@ -2,12 +2,11 @@
 // a relaxation stage, or left with a periodic checkpoint, continues to bitwise the same
 // outputs as an uninterrupted run; damaged checkpoints are refused; a checkpoint that cannot
 // be written stops the run with exit 4 and leaves the last good one as it was.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
 
 #include <filesystem>
 #include <fstream>
@@ -16,12 +15,12 @@
 #include <regex>
 #include <string>
 
-#include "test_scenario_helpers.hpp"
-#include "test_study_fixtures.hpp"
 #include "tdem/core/error.hpp"
 #include "tdem/io/checkpoint_file.hpp"
 #include "tdem/scenario/scenario_loader.hpp"
 #include "tdem/study/scenario_run.hpp"
+#include "test_scenario_helpers.hpp"
+#include "test_study_fixtures.hpp"
 
 namespace {
 
@@ -32,10 +31,10 @@ using tdem::test::ScratchDir;
 /// The study fixture (fill, held blow, relaxation) with periodic checkpoints.
 std::string scenario_text(long every_steps = 0, long every_samples = 0) {
   std::string text = tdem::test::kStudyBase2D;
-  text.replace(text.find("[output]\n"), 9,
-               "[output]\ncheckpoint_interval = 0\ncheckpoint_steps = " +
-                   std::to_string(every_steps) +
-                   "\ncheckpoint_samples = " + std::to_string(every_samples) + "\n");
+  text.replace(
+      text.find("[output]\n"), 9,
+      "[output]\ncheckpoint_interval = 0\ncheckpoint_steps = " + std::to_string(every_steps) +
+          "\ncheckpoint_samples = " + std::to_string(every_samples) + "\n");
   return text;
 }
 
@@ -57,8 +56,7 @@ tdem::study::RunResult run(const std::string& text, const std::string& out, long
 
 std::string checkpoint_payload(const std::string& dir) {
   int dimension = 0;
-  std::string payload =
-      tdem::io::read_checkpoint_file(fs::path(dir) / "checkpoint.bin", dimension);
+  std::string payload = tdem::io::read_checkpoint_file(fs::path(dir) / "checkpoint.bin", dimension);
   EXPECT_EQ(dimension, 2);
   return payload;
 }
@@ -77,8 +75,7 @@ void expect_same_outputs(const std::string& a, const std::string& b) {
   for (const auto& e : fs::directory_iterator(a)) {
     const std::string name = e.path().filename().string();
     if (name == "run.log" || name == "summary.json" || name == "checkpoint.bin" ||
-        name == "scenario.resolved.toml" ||
-        name.starts_with("."))
+        name == "scenario.resolved.toml" || name.starts_with("."))
       continue;
     ASSERT_TRUE(fs::exists(fs::path(b) / name)) << name;
     EXPECT_TRUE(read_text(e.path().string()) == read_text((fs::path(b) / name).string()))
@@ -127,7 +124,9 @@ class Resume : public ::testing::Test {
   static inline std::vector<long> s_steps;
 };
 
-TEST_F(Resume, StoppedInTheFillContinuesBitForBit) { stop_and_resume(s_steps[0] / 2, "fill"); }
+TEST_F(Resume, StoppedInTheFillContinuesBitForBit) {
+  stop_and_resume(s_steps[0] / 2, "fill");
+}
 
 TEST_F(Resume, StoppedInTheBlowContinuesBitForBit) {
   stop_and_resume(s_steps[0] + s_steps[1] / 3, "blow");
@@ -146,8 +145,7 @@ TEST_F(Resume, PeriodicCheckpointOfAFinishedRunContinuesBitForBit) {
   expect_same_outputs(s_reference, out);
   const std::string copy = s_dir->file("periodic_copy");
   fs::copy(out, copy);
-  ASSERT_EQ(run(scenario_text(300, 5), copy, 0, checkpoint_payload(copy)).exit_code,
-            tdem::kExitOk);
+  ASSERT_EQ(run(scenario_text(300, 5), copy, 0, checkpoint_payload(copy)).exit_code, tdem::kExitOk);
   expect_same_outputs(s_reference, copy);
   // and a checkpoint from the coupled part: stop late in the blow with periodic ones on
   const std::string mid = s_dir->file("periodic_mid");
@@ -207,8 +205,8 @@ TEST_F(Resume, AFailedCheckpointWriteStopsWithFourAndKeepsTheLastGoodOne) {
 
 /// `tdem ARGS` (the built tool), output into DIR/tdem.out; returns the exit code.
 int tdem(const ScratchDir& dir, const std::string& args) {
-  const std::string cmd = std::string("\"") + TDEM_BINARY + "\" " + args + " >\"" +
-                          dir.file("tdem.out") + "\" 2>&1";
+  const std::string cmd =
+      std::string("\"") + TDEM_BINARY + "\" " + args + " >\"" + dir.file("tdem.out") + "\" 2>&1";
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -267,8 +265,7 @@ TEST(ResumeCommand, SigintWritesACheckpointAndTheRunContinuesBitForBit) {
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 130) << read_text(dir.file("stopped.out"));
   ASSERT_TRUE(fs::exists(fs::path(out) / "checkpoint.bin"));
-  const auto summary =
-      nlohmann::json::parse(read_text((fs::path(out) / "summary.json").string()));
+  const auto summary = nlohmann::json::parse(read_text((fs::path(out) / "summary.json").string()));
   EXPECT_EQ(summary["status"], "interrupted");
   EXPECT_NE(read_text(dir.file("stopped.out")).find("--resume"), std::string::npos);
   ASSERT_EQ(tdem(dir, "run --resume \"" + out + "\" --no-plots"), 0)

@@ -18,7 +18,9 @@
 namespace tdem {
 
 template <class T, class Archive>
-concept Persistent = requires(T& t, Archive& ar) { t.persist(ar); };
+concept Persistent = requires(T& t, Archive& ar) {
+  t.persist(ar);
+};
 
 template <class T>
 struct IsVector : std::false_type {};

@@ -18,9 +18,9 @@ namespace tdem::io {
 namespace fs = std::filesystem;
 
 bool is_run_output_name(const std::string& f) {
-  for (const char* name : {"energy.csv", "probes.csv", "run.log", "summary.json",
-                           "scenario.resolved.toml", "particles.pvd", "walls.pvd", "plots.log",
-                           "checkpoint.bin", "checkpoint.trouble.bin"})
+  for (const char* name :
+       {"energy.csv", "probes.csv", "run.log", "summary.json", "scenario.resolved.toml",
+        "particles.pvd", "walls.pvd", "plots.log", "checkpoint.bin", "checkpoint.trouble.bin"})
     if (f == name) return true;
   if (f.starts_with("snapshot_") && (f.ends_with(".csv") || f.ends_with(".vtu"))) return true;
   if (f.starts_with("walls_") && f.ends_with(".vtu")) return true;
@@ -28,8 +28,8 @@ bool is_run_output_name(const std::string& f) {
 }
 
 bool is_figure_name(const std::string& f) {
-  for (const char* name : {"probe_temperatures.png", "temperature_map.png", "energy.png",
-                           "systems_side_by_side.png"})
+  for (const char* name :
+       {"probe_temperatures.png", "temperature_map.png", "energy.png", "systems_side_by_side.png"})
     if (f == name) return true;
   return f.starts_with(".") && f.ends_with(".tmp");
 }

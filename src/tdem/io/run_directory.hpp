@@ -24,8 +24,7 @@ class RunDirectory {
   const std::filesystem::path& path() const { return m_path; }
 
   /// Writes DIR/name atomically (DIR/.name.tmp, then rename); throws OutputError.
-  void write_file(const std::string& name, std::string_view content,
-                  bool durable = false) const;
+  void write_file(const std::string& name, std::string_view content, bool durable = false) const;
   /// An existing run folder, for --resume (nothing is removed). Throws InputError when
   /// it is not a folder.
   static RunDirectory open_existing(const std::string& dir);

@@ -160,9 +160,9 @@ void RunObserver<D>::trouble(const StageConfig&, const Simulation<D>& sim,
   write_checkpoint("checkpoint.trouble.bin", sim, progress);
   say(fmt::format("  the state at the trouble is in {}; the last good checkpoint{}",
                   (m_dir.path() / "checkpoint.trouble.bin").string(),
-                  m_checkpoint_step >= 0 ? fmt::format(" (step {}) is checkpoint.bin",
-                                                       m_checkpoint_step)
-                                         : " was not written yet"),
+                  m_checkpoint_step >= 0
+                      ? fmt::format(" (step {}) is checkpoint.bin", m_checkpoint_step)
+                      : " was not written yet"),
       true);
 }
 

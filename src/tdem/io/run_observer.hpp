@@ -5,8 +5,8 @@
 #include <array>
 #include <functional>
 #include <optional>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "tdem/core/archive.hpp"
@@ -24,7 +24,7 @@ namespace tdem::io {
 struct RunSchedule {
   /// coupled stages [s of simulated time]; 0 = only at the start and at each stage end
   double snapshot_interval = 0.0;
-  bool vtk = false;                ///< VTK snapshots (.vtu, particles.pvd, walls.pvd) too
+  bool vtk = false;  ///< VTK snapshots (.vtu, particles.pvd, walls.pvd) too
   /// relax stages: snapshots at stage times 10^(k / n), n per decade (0 = at the end only)
   double relax_snapshots_per_decade = 0.0;
   double energy_interval = 0.0;    ///< coupled stages [s]; 0 = automatic per stage
@@ -90,10 +90,10 @@ class RunObserver final : public StageObserver<D> {
     ar(elapsed_now);
     if constexpr (std::is_same_v<Archive, ArchiveReader>)
       m_elapsed_offset = elapsed_now - m_progress.elapsed();
-    ar(m_log, m_summary.stages, m_summary.snapshots, m_summary.energy_scale, m_probes, m_energy, m_vtk, m_stage_index,
-       m_stage_start, m_stage_wall, m_ledger_at_begin, m_stage_steps, m_peak_overlap,
-       m_energy_every, m_next_energy, m_probe_every, m_next_probe, m_relax_samples, m_relax_grid,
-       m_next_relax_snapshot, m_last_relax, m_last_relax_duration, m_next_snapshot,
+    ar(m_log, m_summary.stages, m_summary.snapshots, m_summary.energy_scale, m_probes, m_energy,
+       m_vtk, m_stage_index, m_stage_start, m_stage_wall, m_ledger_at_begin, m_stage_steps,
+       m_peak_overlap, m_energy_every, m_next_energy, m_probe_every, m_next_probe, m_relax_samples,
+       m_relax_grid, m_next_relax_snapshot, m_last_relax, m_last_relax_duration, m_next_snapshot,
        m_energy_step, m_snapshot_step, m_energy_time, m_snapshot_time, m_peak_temperature,
        m_peak_time);
   }
@@ -158,10 +158,10 @@ class RunObserver final : public StageObserver<D> {
   double m_energy_time = -1.0, m_snapshot_time = -1.0;
   double m_peak_temperature = 0.0, m_peak_time = 0.0;
   // checkpoints
-  double m_elapsed_offset = 0.0;  // wall clock of earlier sessions [s]
-  double m_checkpoint_wall = 0.0; // elapsed() at the last checkpoint (or the start) [s]
-  long m_checkpoint_step = -1;    // step of the last checkpoint
-  long m_points_since = 0;        // steps or samples since the last checkpoint
+  double m_elapsed_offset = 0.0;   // wall clock of earlier sessions [s]
+  double m_checkpoint_wall = 0.0;  // elapsed() at the last checkpoint (or the start) [s]
+  long m_checkpoint_step = -1;     // step of the last checkpoint
+  long m_points_since = 0;         // steps or samples since the last checkpoint
   long m_checkpoints = 0;
 };
 

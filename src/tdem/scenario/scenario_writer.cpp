@@ -292,7 +292,8 @@ std::string resolved_scenario_toml(const ScenarioConfig& cfg) {
   if (cfg.stages_given)
     for (std::size_t k = 0; k < cfg.stages.size(); ++k)
       write_stage(w, cfg.stages[k],
-                  k < cfg.stage_contact.size() ? cfg.stage_contact[k] : StageContactOverride{}, dim);
+                  k < cfg.stage_contact.size() ? cfg.stage_contact[k] : StageContactOverride{},
+                  dim);
   for (const ProbeConfig& p : cfg.probes) write_probe(w, p, dim);
   w.header("[output]");
   w.line("snapshot_interval", num(cfg.output.snapshot_interval));

@@ -440,19 +440,18 @@ std::vector<StageResult> run_stages(const std::vector<StageConfig>& stages, Simu
   return results;
 }
 
-#define TDEM_INSTANTIATE_STAGES(D)                                                          \
-  template double kinetic_energy_per_particle<D>(const Simulation<D>&);                     \
-  template double quiet_threshold<D>(const StageConfig&, const Simulation<D>&);             \
-  template MeasureBox<D> measure_box<D>(const Simulation<D>&,                               \
-                                        const std::optional<std::array<double, 6>>&);       \
-  template double solid_fraction<D>(const Simulation<D>&,                                   \
-                                    const std::optional<std::array<double, 6>>&);           \
-  template bool run_stage<D>(const StageConfig&, Simulation<D>&, StageObserver<D>&,         \
-                             StageResult&);                                                 \
-  template bool run_stage<D>(const StageConfig&, Simulation<D>&, StageObserver<D>&,         \
-                             StageResult&, StageProgress&);                                 \
-  template std::vector<StageResult> run_stages<D>(const std::vector<StageConfig>&,          \
-                                                  Simulation<D>&, StageObserver<D>&);
+#define TDEM_INSTANTIATE_STAGES(D)                                                                 \
+  template double kinetic_energy_per_particle<D>(const Simulation<D>&);                            \
+  template double quiet_threshold<D>(const StageConfig&, const Simulation<D>&);                    \
+  template MeasureBox<D> measure_box<D>(const Simulation<D>&,                                      \
+                                        const std::optional<std::array<double, 6>>&);              \
+  template double solid_fraction<D>(const Simulation<D>&,                                          \
+                                    const std::optional<std::array<double, 6>>&);                  \
+  template bool run_stage<D>(const StageConfig&, Simulation<D>&, StageObserver<D>&, StageResult&); \
+  template bool run_stage<D>(const StageConfig&, Simulation<D>&, StageObserver<D>&, StageResult&,  \
+                             StageProgress&);                                                      \
+  template std::vector<StageResult> run_stages<D>(const std::vector<StageConfig>&, Simulation<D>&, \
+                                                  StageObserver<D>&);
 TDEM_INSTANTIATE_STAGES(2)
 TDEM_INSTANTIATE_STAGES(3)
 

@@ -16,14 +16,14 @@ struct StageResult {
   std::string name;
   StageKind kind = StageKind::run;
   double start_time = 0.0, end_time = 0.0;  ///< simulated [s]
-  long steps = 0;             ///< mechanical steps, or relaxation solver steps
-  long solver_iterations = 0; ///< relax: conjugate-gradient iterations
-  std::string end_reason;     ///< why it ended ("quiet", "duration", "time cap", ...)
-  double friction_heat = 0.0; ///< frictional heat generated in the stage [J]
-  double damping_heat = 0.0;  ///< damping heat generated in the stage [J]
-  double hammer_peak_force = 0.0;  ///< impact: largest hammer force [N]
-  double closure_error = 0.0; ///< ledger closure error at the end of the stage [J]
-  int reequilibrations = 0;   ///< relax: mechanical re-equilibrations run
+  long steps = 0;                           ///< mechanical steps, or relaxation solver steps
+  long solver_iterations = 0;               ///< relax: conjugate-gradient iterations
+  std::string end_reason;                   ///< why it ended ("quiet", "duration", "time cap", ...)
+  double friction_heat = 0.0;               ///< frictional heat generated in the stage [J]
+  double damping_heat = 0.0;                ///< damping heat generated in the stage [J]
+  double hammer_peak_force = 0.0;           ///< impact: largest hammer force [N]
+  double closure_error = 0.0;               ///< ledger closure error at the end of the stage [J]
+  int reequilibrations = 0;                 ///< relax: mechanical re-equilibrations run
 
   template <class Archive>
   void persist(Archive& ar) {
@@ -36,13 +36,13 @@ struct StageResult {
 /// checkpoint taken between two steps (coupled stages) or two samples (relax) continues it
 /// bit for bit. A default-constructed progress starts the stage.
 struct StageProgress {
-  int stage = 0;           ///< index in the plan
-  bool begun = false;      ///< the stage's set-up has run (a resumed stage skips it)
-  StageResult result;      ///< so far
-  EnergyLedger before;     ///< the ledger when the stage began
-  double start = 0.0;      ///< simulated time when the stage began [s]
-  double next_check = 0.0; ///< coupled: simulated time of the next end-condition check [s]
-  double threshold = 0.0;  ///< fill, impact: the quiet threshold [J per particle]
+  int stage = 0;            ///< index in the plan
+  bool begun = false;       ///< the stage's set-up has run (a resumed stage skips it)
+  StageResult result;       ///< so far
+  EnergyLedger before;      ///< the ledger when the stage began
+  double start = 0.0;       ///< simulated time when the stage began [s]
+  double next_check = 0.0;  ///< coupled: simulated time of the next end-condition check [s]
+  double threshold = 0.0;   ///< fill, impact: the quiet threshold [J per particle]
   bool grown = false, was_moving = false;  ///< fill
   bool turned = false;                     ///< impact: the hammer has turned
   std::uint64_t hammer = 0;                ///< impact: wall index of the hammer
@@ -57,8 +57,8 @@ struct StageProgress {
   template <class Archive>
   void persist(Archive& ar) {
     ar(stage, begun, result, before, start, next_check, threshold, grown, was_moving, turned,
-       hammer, times, sample, offset, t_prev, overlap0, temperature, radii_at_graph,
-       solver_state, health_state);
+       hammer, times, sample, offset, t_prev, overlap0, temperature, radii_at_graph, solver_state,
+       health_state);
   }
 };
 
@@ -103,7 +103,7 @@ double quiet_threshold(const StageConfig& stage, const Simulation<D>& sim);
 /// bounding box of the particles' surfaces.
 template <int D>
 struct MeasureBox {
-  Vec<D> lo{}, hi{};  ///< corners [m]
+  Vec<D> lo{}, hi{};       ///< corners [m]
   double volume() const {  ///< [m^3] (2D: area [m^2])
     double v = 1.0;
     for (int d = 0; d < D; ++d) v *= hi[d] > lo[d] ? hi[d] - lo[d] : 0.0;

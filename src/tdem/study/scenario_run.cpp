@@ -361,8 +361,8 @@ RunResult run_in(const scenario::Scenario& sc, const RunOptions& opt) {
                        std::string(e.what()) + " (written by another tdem version?)");
     }
     observer.say(fmt::format("resumed from {} at step {}, t = {:.6g} s (stage {}/{})",
-                             (dir.path() / "checkpoint.bin").string(), sim.step_count(),
-                             sim.time(), progress.stage + 1, cfg.stages.size()));
+                             (dir.path() / "checkpoint.bin").string(), sim.step_count(), sim.time(),
+                             progress.stage + 1, cfg.stages.size()));
   }
   int code = kExitOk;
   try {

@@ -5,8 +5,8 @@
 // override while it runs), fits the probes and writes summary.json, run.log and the rest.
 // A run touches nothing but its own Simulation, folder and log, so several may run at once
 // on different threads.
-#include <filesystem>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -43,8 +43,8 @@ struct CheckpointIdentity {
   std::string version;        ///< tdem version
   std::string scenario_path;  ///< absolute; empty: the embedded default scenario
   std::uint64_t scenario_hash = 0;
-  std::string label;          ///< the scenario's name in messages
-  int threads = 1;            ///< engine threads of the run (bitwise continuation needs the same)
+  std::string label;  ///< the scenario's name in messages
+  int threads = 1;    ///< engine threads of the run (bitwise continuation needs the same)
   template <class Archive>
   void persist(Archive& ar) {
     ar(version, scenario_path, scenario_hash, label, threads);
