@@ -6,7 +6,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(TDEM_NATIVE "Tune for the build machine (-march=native)" OFF)
+# The build runs where it is built (make run / make test): tuned for this CPU by default
+# (the vectorised pair kernel gains ~1.45x with AVX-512 over SSE2, docs/BENCHMARKS.md).
+# OFF: a portable x86-64 binary, to copy to other machines.
+option(TDEM_NATIVE "Tune for the build machine (-march=native)" ON)
 option(TDEM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TDEM_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(TDEM_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
