@@ -85,6 +85,10 @@ std::vector<BadCase> bad_cases() {
        "a non-ASCII character outside a string or comment"},
       {"NonAsciiAfterAMultiLineString",
        with_mat(kMat + "name2 = '''\n\xc2\xb5 ''' \xc2\xb5  # <-\n"), "", "non-ASCII"},
+      {"NonAsciiAfterABrokenNumber", with_mat(kMat + "y = 1(=\"\xc7\x8cise\"  # <-\n"), "",
+       "non-ASCII"},
+      {"NonAsciiAfterALineEndingBackslash",
+       with_mat(kMat + "notes = \"\"\"a\\\n  \xc7\x8c # <-\"\"\"\n"), "", "non-ASCII"},
       // types
       {"BooleanExpected", with_sim(kSim + "rolling_resistance = 1  # <-\n"),
        "simulation.rolling_resistance", "expected true or false, got an integer"},
@@ -146,6 +150,11 @@ std::vector<BadCase> bad_cases() {
       {"TinyRadius",
        with_particles("[[particles]]  # <-\nmaterial = \"iron\"\nradius = 1e-200\n"
                       "positions = [[0, 0, 0.001]]\n"),
+       "particles", "expected a radius and density whose mass"},
+      {"RandomTinyRadii",  // cells of 2e-110 m: the spatial hash's index would overflow
+       with_particles("[[particles]]  # <-\nsource = \"random\"\nmaterial = \"iron\"\n"
+                      "box_min = [0, 0, 0.5]\nbox_max = [1, 1, 1]\ncount = 3\n"
+                      "radius = 1e-110\n"),
        "particles", "expected a radius and density whose mass"},
       {"InfiniteMass",
        with_mat("[[material]]\nname = \"iron\"\ndensity = 1e100\n") +
@@ -268,7 +277,8 @@ TEST(ScenarioLimitsMemory, ParticlesBeyondTheMachinesMemoryAreRefusedBeforeAlloc
 TEST(ScenarioLimitsLoad, NonAsciiInsideStringsAndCommentsIsAccepted) {
   // "# 20 µm" and "é" in a string are fine; only bare non-ASCII text is refused
   const std::string text = with_mat(
-                               "# grains of 20 \xc2\xb5m, 300 \xc2\xb0" "C\n[[material]]\n"
+                               "# grains of 20 \xc2\xb5m, 300 \xc2\xb0"
+                               "C\n[[material]]\n"
                                "name = \"iron\"  # \xc3\xa9\nyoungs_modulus = 1e7\n") +
                            "[output]\nprogress_interval = 0 # \"\xc2\xb5\n";
   const auto s = load_scenario_text(text, "ok.toml", ".");
@@ -315,6 +325,28 @@ TEST(ScenarioLimitsFiles, DataFilesMustBeRegularFilesOfBoundedSize) {
   tdem::scenario::LoadLimits small;
   small.max_data_file_bytes = 16;
   refused("bed.csv", "expected at most 16 bytes", small);
+}
+
+TEST(ScenarioLimitsFiles, DumpCoordinatesScaledBeyondTheLimitAreRefused) {
+  tdem::test::ScratchDir dir;
+  // scaled coordinates in a box of 1e300 m: the centre lands at 8e299 m
+  dir.write("huge.dump",
+            "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS pp pp pp\n"
+            "-1e300 1e300\n-1e300 1e300\n-1e300 1e300\nITEM: ATOMS id xs ys zs radius\n"
+            "1 0.9 0.5 0.5 0.001\n");
+  try {
+    load_scenario_text(kSim + kMat +
+                           "[[particles]]\nsource = \"lammps_dump\"\nmaterial = \"iron\"\n"
+                           "file = \"huge.dump\"\n",
+                       "bad.toml", dir.path().string());
+    FAIL() << "accepted a centre at 8e299 m";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), dir.file("huge.dump"));
+    EXPECT_EQ(e.line(), 10);
+    EXPECT_NE(std::string(e.what()).find("expected coordinates of magnitude at most 1e+100 m"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ScenarioLimitsFiles, ScenarioFromADeviceIsReadUpToTheLimitOnly) {

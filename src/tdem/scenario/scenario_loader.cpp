@@ -278,39 +278,94 @@ void read_output(TableReader& r, const ScenarioConfig& cfg, OutputConfig& o) {
   }
 }
 
+/// Where a scenario's lexer stands between strings (non_ascii_outside_strings).
+enum class TomlSpot {
+  key,          ///< at the start of a line, in a key or a table header: quotes open keys
+  value_start,  ///< after '=', '[' or ',': a quote opens a string
+  bare,         ///< in a bare value (number, date, bool, or junk) up to a terminator
+  after         ///< after a value: a quote here is junk, not a string
+};
+
+/// Index just past the string that starts with the quote at t[k], or std::string::npos
+/// when non-ASCII text follows a backslash in it: toml++ skips the whitespace after a
+/// line-ending backslash (in a multi-line string, line breaks too) with the failing test.
+/// `line` counts the line breaks passed.
+std::size_t skip_string(std::string_view t, std::size_t k, int& line) {
+  const std::size_t n = t.size();
+  const char quote = t[k];
+  const std::string_view triple = quote == '"' ? std::string_view("\"\"\"") : "'''";
+  const bool multi_line = t.substr(k, 3) == triple;
+  const std::string_view delimiter = multi_line ? triple : t.substr(k, 1);
+  const auto non_ascii = [&](std::size_t i) {
+    return i < n && static_cast<unsigned char>(t[i]) >= 0x80;
+  };
+  k += delimiter.size();
+  while (k < n && t.substr(k, delimiter.size()) != delimiter && (multi_line || t[k] != '\n')) {
+    if (quote == '"' && t[k] == '\\') {
+      const std::size_t escaped = ++k;
+      while (k < n && (t[k] == ' ' || t[k] == '\t' || (multi_line && t[k] == '\r') ||
+                       (multi_line && t[k] == '\n'))) {
+        line += t[k] == '\n';
+        ++k;
+      }
+      if (non_ascii(k)) return std::string::npos;
+      if (k >= n || t[k] == '\n') return k;  // a one-line string broken by its escape
+      if (k == escaped) ++k;                 // the escaped character
+      continue;
+    }
+    line += t[k] == '\n';
+    ++k;
+  }
+  if (k < n && t.substr(k, delimiter.size()) == delimiter) k += delimiter.size();
+  while (multi_line && k < n && t[k] == quote) ++k;  // up to two quotes before the delimiter
+  return k;
+}
+
 /// Line of the first byte >= 0x80 outside a string or a comment, 0 when there is none.
 /// TOML allows non-ASCII characters only inside strings and comments, and toml++ 3.3
 /// reaches __builtin_unreachable (undefined behaviour) on some of them elsewhere
 /// (is_non_ascii_horizontal_whitespace, e.g. U+01DD after a number), so they are refused
-/// before it sees them. Found by the fuzzer (tests/fuzz).
+/// before it sees them. Found by the fuzzer (tests/fuzz). The spots follow toml++: a bare
+/// value runs to whitespace, ',', ']', '}', '#' or a line break, quotes inside it included
+/// ("1(=\"..." is one broken token), and a quote opens a string only where one may begin.
 int non_ascii_outside_strings(std::string_view t) {
-  const std::size_t n = t.size();
-  const auto at = [&](std::size_t k, std::string_view s) { return t.substr(k, s.size()) == s; };
+  const auto bare_key_char = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.' || c == '[' || c == ']';
+  };
   int line = 1;
+  TomlSpot spot = TomlSpot::key;
   std::size_t k = 0;
-  while (k < n) {
+  while (k < t.size()) {
     const char c = t[k];
     if (c == '\n') {
       ++line;
+      spot = TomlSpot::key;
       ++k;
     } else if (c == '#') {  // a comment, to the end of the line
-      while (k < n && t[k] != '\n') ++k;
-    } else if (at(k, "\"\"\"") || at(k, "'''")) {  // a multi-line string
-      const std::string_view delimiter = t.substr(k, 3);
-      k += 3;
-      while (k < n && !at(k, delimiter)) {
-        if (c == '"' && t[k] == '\\' && k + 1 < n) ++k;  // an escaped character
-        if (t[k] == '\n') ++line;
-        ++k;
-      }
-      k = std::min(n, k + 3);
-      while (k < n && t[k] == c) ++k;    // up to two quotes of content before the delimiter
-    } else if (c == '"' || c == '\'') {  // a one-line string
+      while (k < t.size() && t[k] != '\n') ++k;
+    } else if (static_cast<unsigned char>(c) >= 0x80) {
+      return line;
+    } else if (c == ' ' || c == '\t' || c == '\r') {
+      if (spot == TomlSpot::bare) spot = TomlSpot::after;
       ++k;
-      while (k < n && t[k] != c && t[k] != '\n') k += (c == '"' && t[k] == '\\') ? 2 : 1;
-      if (k < n && t[k] == c) ++k;
+    } else if ((c == '"' || c == '\'') &&
+               (spot == TomlSpot::key || spot == TomlSpot::value_start)) {
+      k = skip_string(t, k, line);
+      if (k == std::string::npos) return line;
+      if (spot == TomlSpot::value_start) spot = TomlSpot::after;
     } else {
-      if (static_cast<unsigned char>(c) >= 0x80) return line;
+      if (c == ',' || c == '[') {
+        spot = spot == TomlSpot::key ? TomlSpot::key : TomlSpot::value_start;
+      } else if (c == '{') {
+        spot = TomlSpot::key;
+      } else if (c == ']' || c == '}') {
+        spot = spot == TomlSpot::key ? TomlSpot::key : TomlSpot::after;
+      } else if (c == '=' && spot != TomlSpot::bare) {
+        spot = TomlSpot::value_start;
+      } else if (spot != TomlSpot::key || !bare_key_char(c)) {
+        spot = TomlSpot::bare;
+      }
       ++k;
     }
   }
@@ -330,8 +385,9 @@ void check_text(std::string_view text, const std::string& name) {
     throw InputError(name, 1, "", "the file is empty");
   if (const int at = non_ascii_outside_strings(text); at > 0)
     throw InputError(name, at, "",
-                     "syntax error: a non-ASCII character outside a string or comment; TOML "
-                     "keys, numbers and other values are ASCII (quote the text, or remove it)");
+                     "syntax error: a non-ASCII character outside a string or comment (or "
+                     "right after a backslash in a string); TOML keys, numbers and other "
+                     "values are ASCII (quote the text, or remove it)");
 }
 
 }  // namespace
