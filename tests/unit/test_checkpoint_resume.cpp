@@ -277,4 +277,27 @@ TEST(ResumeCommand, SigintWritesACheckpointAndTheRunContinuesBitForBit) {
   EXPECT_EQ(summary_without_clock(out), summary_without_clock(whole));
 }
 
+/// A sphere shot at a soft floor at 30 m/s with the time step chosen for impacts at 1 m/s:
+/// the health check stops the run with exit 3, the diagnosis (particle, place, step,
+/// likely cause: the time step for that speed) on the screen and in summary.json, and the
+/// state at the trouble in checkpoint.trouble.bin.
+TEST(HealthCheckRun, UnderResolvedImpactStopsWithThreeAndADiagnosis) {
+  ScratchDir dir;
+  std::string text = tdem::test::kTinyScenario3D;
+  text.replace(text.find("positions"), 9, "velocity = [0, 0, -30]\npositions");
+  const std::string out = dir.file("run");
+  ASSERT_EQ(
+      tdem(dir, "run \"" + dir.write("soft.toml", text) + "\" --out \"" + out + "\" --no-plots"), 3)
+      << read_text(dir.file("tdem.out"));
+  const std::string screen = read_text(dir.file("tdem.out"));
+  for (const char* words : {"numerical trouble at step", "particle id", "floor",
+                            "likely cause: time step too large for v", "checkpoint.trouble.bin"})
+    EXPECT_NE(screen.find(words), std::string::npos) << words << "\n" << screen;
+  const auto summary = nlohmann::json::parse(read_text((fs::path(out) / "summary.json").string()));
+  EXPECT_EQ(summary["status"], "numerical_error");
+  EXPECT_NE(summary["message"].get<std::string>().find("overlap"), std::string::npos);
+  EXPECT_TRUE(fs::exists(fs::path(out) / "checkpoint.trouble.bin"));
+  EXPECT_TRUE(fs::exists(fs::path(out) / "energy.csv"));
+}
+
 }  // namespace

@@ -19,6 +19,7 @@
 #include "tdem/scenario/scenario_builder.hpp"
 #include "tdem/scenario/scenario_stages.hpp"
 #include "tdem/scenario/scenario_writer.hpp"
+#include "tdem/study/scenario_check.hpp"
 #include "tdem/thermal/effective_conductivity.hpp"
 
 namespace tdem::study {
@@ -270,33 +271,6 @@ void run_planned_stages(const scenario::ScenarioConfig& cfg, Simulation<D>& sim,
   }
 }
 
-/// Refuses a thermal step above the explicit limit of the initial contacts.
-template <int D>
-void check_thermal_step(const scenario::Scenario& sc, const scenario::TimeStepChoice& step,
-                        const Simulation<D>& sim) {
-  const auto& cfg = sc.config;
-  const double thermal_dt = step.dt * cfg.thermal.interval;
-  const double limit = sim.thermal_step_limit();
-  if (sim.params.thermal && thermal_dt > limit && !sim.params.thermal_substep)
-    throw InputError(
-        cfg.file, 0, "thermal.interval",
-        fmt::format("the thermal step dt x interval = {:.4g} s exceeds the explicit "
-                    "stability limit min(m c / sum H) = {:.4g} s of the initial "
-                    "contacts; lower thermal.interval (at most {}) or dt, or set "
-                    "thermal.substep = true",
-                    thermal_dt, limit, std::max(0L, static_cast<long>(limit / step.dt))));
-}
-
-template <int D>
-void check_in(const scenario::Scenario& sc) {
-  const scenario::TimeStepChoice step = scenario::choose_time_step(sc);
-  Simulation<D> sim;
-  scenario::build_simulation<D>(sc, step, sim);
-  sim.params.threads = 1;
-  sim.setup();
-  check_thermal_step(sc, step, sim);
-}
-
 template <int D>
 RunResult run_in(const scenario::Scenario& sc, const RunOptions& opt) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -310,7 +284,7 @@ RunResult run_in(const scenario::Scenario& sc, const RunOptions& opt) {
   scenario::build_simulation<D>(sc, step, sim);
   sim.params.threads = opt.threads;
   sim.setup();
-  check_thermal_step(sc, step, sim);
+  check_thermal_step(sc, step, sim.thermal_step_limit());
   const double thermal_dt = step.dt * cfg.thermal.interval;
   const double limit = sim.thermal_step_limit();
   if (!resuming)
@@ -438,7 +412,7 @@ CheckpointIdentity checkpoint_identity(const std::string& payload, const std::st
 }
 
 void check_scenario(const scenario::Scenario& sc) {
-  sc.config.dimension() == 2 ? check_in<2>(sc) : check_in<3>(sc);
+  check_scenario_setup(sc);
 }
 
 double estimated_cost(const scenario::Scenario& sc) {
