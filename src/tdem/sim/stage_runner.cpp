@@ -91,7 +91,7 @@ class StageHealth {
     const HealthLimits* limits = observer.health_limits();
     if (!limits) return;
     HealthLimits own = *limits;
-    if (relax) {  // frozen positions: non-finite temperatures and the domain only
+    if (relax) {  // frozen positions: non-finite values (temperatures) are what can go wrong
       own.max_overlap_ratio = 0.0;
       own.energy_growth = 0.0;
     }
