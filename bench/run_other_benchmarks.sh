@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The "other benchmarks" of docs/BENCHMARKS.md in one command: builds them in build/bench
-# (Release, portable), then runs
+# (Release with the project's default flags: native since 2026-12-15; BUILD=dir picks
+# another build), then runs
 #   1. bench_compact_2d (100,160 disks) on 1 and 2 threads, REPEAT times each;
 #   2. bench/run_scaling.sh (1e3 ... 1e6 spheres, three orders; CSV + docs/figures/scaling_n.png);
 #   3. bench_pair_loop and bench_contact_kernel (Google Benchmark, REPEAT repetitions, min).

@@ -99,14 +99,7 @@ void compare_with_reference(bool per_pair, double friction, unsigned seed) {
     }
     c.stiffness[l] = h.stiffness;
     c.normal_damping[l] = h.normal_damping;
-    const PairChunkParams q = PairChunkParams::of(materials.pair(0, mat_j[l]), opt);
-    c.e2[l] = q.e2;
-    c.g8[l] = q.g8;
-    c.c_n[l] = q.c_n;
-    c.c_t[l] = q.c_t;
-    c.friction[l] = q.friction;
-    c.conductance_factor[l] = q.conductance_factor;
-    c.heat_share_i[l] = q.heat_share_i;
+    c.set_params(l, PairChunkParams::of(materials.pair(0, mat_j[l]), opt));
   }
   const PairChunkParams uniform = PairChunkParams::of(materials.pair(0, 0), opt);
   if (per_pair)

@@ -6,50 +6,11 @@
 
 #include "tdem/core/error.hpp"
 #include "tdem/scenario/scenario_loader.hpp"
+#include "test_malformed_fixtures.hpp"
 
 namespace {
 
-struct BadCase {
-  const char* name;
-  std::string text;
-  const char* key;        // expected key ("" = none)
-  const char* substring;  // expected in the message
-  int line = -1;          // -1: the line that carries the marker "# <-"
-};
-
-void PrintTo(const BadCase& c, std::ostream* os) {
-  *os << c.name;
-}
-
-int marker_line(const std::string& text) {
-  const auto pos = text.find("# <-");
-  if (pos == std::string::npos) return -1;
-  int line = 1;
-  for (std::size_t k = 0; k < pos; ++k) line += text[k] == '\n';
-  return line;
-}
-
-// Sections of a valid 3D scenario, combined with one broken part per case.
-const std::string kSim = "[simulation]\ndimension = 3\nduration = 0.001\n";
-const std::string kMat = "[[material]]\nname = \"iron\"\nyoungs_modulus = 1e7\n";
-const std::string kFloor =
-    "[[wall]]\nname = \"floor\"\npoint = [0, 0, 0]\nnormal = [0, 0, 1]\nmaterial = \"iron\"\n";
-const std::string kParticles =
-    "[[particles]]\nmaterial = \"iron\"\nradius = 0.001\n"
-    "positions = [[0, 0, 0.001], [0.003, 0, 0.001]]\n";
-
-std::string with_sim(const std::string& sim) {
-  return sim + kMat + kFloor + kParticles;
-}
-std::string with_mat(const std::string& mat) {
-  return kSim + mat + kFloor + kParticles;
-}
-std::string with_wall(const std::string& wall) {
-  return kSim + kMat + wall + kParticles;
-}
-std::string with_particles(const std::string& p) {
-  return kSim + kMat + kFloor + p;
-}
+using namespace tdem::test::malformed;
 
 std::vector<BadCase> bad_cases() {
   return {

@@ -14,6 +14,7 @@
 #include "tdem/scenario/scenario_limits.hpp"
 #include "tdem/scenario/scenario_loader.hpp"
 #include "tdem/study/scenario_check.hpp"
+#include "test_malformed_fixtures.hpp"
 #include "test_scenario_helpers.hpp"
 
 namespace {
@@ -21,48 +22,8 @@ namespace {
 using tdem::InputError;
 using tdem::scenario::load_scenario_text;
 
-struct BadCase {
-  const char* name;
-  std::string text;
-  const char* key;        // expected key ("" = none)
-  const char* substring;  // expected in the message
-};
+using namespace tdem::test::malformed;
 
-void PrintTo(const BadCase& c, std::ostream* os) {
-  *os << c.name;
-}
-
-/// The line that carries the marker "# <-" (every case has one).
-int marker_line(const std::string& text) {
-  const auto pos = text.find("# <-");
-  if (pos == std::string::npos) return -1;
-  int line = 1;
-  for (std::size_t k = 0; k < pos; ++k) line += text[k] == '\n';
-  return line;
-}
-
-// Sections of a valid 3D scenario (two spheres of R = 1 mm on a floor, E = 1e7 Pa: the
-// stable step limit is t_c / 10 = 3.2e-5 s), combined with one broken part per case.
-const std::string kSim = "[simulation]\ndimension = 3\nduration = 0.001\n";
-const std::string kMat = "[[material]]\nname = \"iron\"\nyoungs_modulus = 1e7\n";
-const std::string kFloor =
-    "[[wall]]\nname = \"floor\"\npoint = [0, 0, 0]\nnormal = [0, 0, 1]\nmaterial = \"iron\"\n";
-const std::string kParticles =
-    "[[particles]]\nmaterial = \"iron\"\nradius = 0.001\n"
-    "positions = [[0, 0, 0.001], [0.003, 0, 0.001]]\n";
-
-std::string with_sim(const std::string& sim) {
-  return sim + kMat + kFloor + kParticles;
-}
-std::string with_mat(const std::string& mat) {
-  return kSim + mat + kFloor + kParticles;
-}
-std::string with_wall(const std::string& wall) {
-  return kSim + kMat + wall + kParticles;
-}
-std::string with_particles(const std::string& p) {
-  return kSim + kMat + kFloor + p;
-}
 /// A lattice block; `marked` puts the marker on its counts line.
 std::string lattice(const std::string& counts, bool marked = true) {
   return "[[particles]]\nsource = \"lattice\"\nmaterial = \"iron\"\nspacing = 0.002\n"

@@ -25,6 +25,23 @@ inline constexpr int kPairChunk = 64;
 template <int D>
 inline constexpr int kSpinComponents = D == 3 ? 3 : 1;
 
+/// Material constants of one material pair, as the chunk kernel uses them.
+struct PairChunkParams {
+  double e2;                  ///< 2 E* [Pa]
+  double g8;                  ///< 8 G* [Pa]
+  double c_n, c_t;            ///< DampingConstants
+  double friction;            ///< mu [-]
+  double conductance_factor;  ///< H = conductance_factor a: 2 k_ij a_real / a [W/(m K)]
+  double heat_share_i;        ///< share of the dissipated heat that goes to i [-]
+  static PairChunkParams of(const PairParams& p, const ContactOptions& opt) {
+    const DampingConstants dc = DampingConstants::of(p);
+    return {2.0 * p.e_star, 8.0 * p.g_star,
+            dc.c_n,         dc.c_t,
+            p.friction,     opt.conduction ? 2.0 * p.conductivity * opt.contact_radius_factor : 0.0,
+            p.heat_share_i};
+  }
+};
+
 /// One chunk of touching pairs, each seen from i towards j.
 template <int D>
 struct alignas(64) PairChunk {
@@ -62,22 +79,16 @@ struct alignas(64) PairChunk {
   alignas(64) double stiffness_work[N];  ///< [J]
   // bookkeeping of the scatter
   std::uint32_t i[N], j[N], k[N];  ///< particles and list slot of each pair
-};
 
-/// Material constants of one material pair, as the chunk kernel uses them.
-struct PairChunkParams {
-  double e2;                  ///< 2 E* [Pa]
-  double g8;                  ///< 8 G* [Pa]
-  double c_n, c_t;            ///< DampingConstants
-  double friction;            ///< mu [-]
-  double conductance_factor;  ///< H = conductance_factor a: 2 k_ij a_real / a [W/(m K)]
-  double heat_share_i;        ///< share of the dissipated heat that goes to i [-]
-  static PairChunkParams of(const PairParams& p, const ContactOptions& opt) {
-    const DampingConstants dc = DampingConstants::of(p);
-    return {2.0 * p.e_star, 8.0 * p.g_star,
-            dc.c_n,         dc.c_t,
-            p.friction,     opt.conduction ? 2.0 * p.conductivity * opt.contact_radius_factor : 0.0,
-            p.heat_share_i};
+  /// The material constants of pair l (several materials: the kernel's kPerPair).
+  void set_params(int l, const PairChunkParams& q) {
+    e2[l] = q.e2;
+    g8[l] = q.g8;
+    c_n[l] = q.c_n;
+    c_t[l] = q.c_t;
+    friction[l] = q.friction;
+    conductance_factor[l] = q.conductance_factor;
+    heat_share_i[l] = q.heat_share_i;
   }
 };
 

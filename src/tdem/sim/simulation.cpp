@@ -1,15 +1,15 @@
 #include "tdem/sim/simulation.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
-
-#include <omp.h>
+#include <string>
 
 #include "tdem/contact/hertz_mindlin.hpp"
 #include "tdem/core/error.hpp"
-#include <string>
 
 namespace tdem {
 
@@ -56,8 +56,7 @@ void Simulation<D>::setup() {
   if (n > 0 && norm2(params.gravity) > 0.0) {
     const Vec<D> g_hat = params.gravity / norm(params.gravity);
     double lowest = std::numeric_limits<double>::lowest();
-    for (std::size_t i = 0; i < n; ++i)
-      lowest = std::max(lowest, dot(p.x[i], g_hat) + p.radius[i]);
+    for (std::size_t i = 0; i < n; ++i) lowest = std::max(lowest, dot(p.x[i], g_hat) + p.radius[i]);
     m_datum = g_hat * lowest;
   }
   compute_forces(0.0);
@@ -216,17 +215,6 @@ void Simulation<D>::compute_forces(double dt_history) {
   reduce_accumulators(nt);
 }
 
-namespace {
-template <class Acc>
-inline void add_acc(Acc& a, const Acc& b) {
-  a.f += b.f;
-  a.torque += b.torque;
-  a.heat_rate += b.heat_rate;
-  a.conductance_sum += b.conductance_sum;
-  a.heat_pending += b.heat_pending;
-}
-}  // namespace
-
 template <int D>
 void Simulation<D>::wall_kernel(double dt) {
   auto& p = particles;
@@ -295,11 +283,11 @@ void Simulation<D>::wall_kernel(double dt) {
         wall_h[i] = out.conductance;
       } else if (w.thermal == WallThermal::heat_flux) {
         const double ac = std::sqrt(in.r_eff * in.delta) * params.contact.contact_radius_factor;
-        const double area = D == 3 ? std::numbers::pi * ac * ac
-                                   : 2.0 * ac *
-                                         (params.mass_model == MassModel2D::cylinder
-                                              ? params.thickness
-                                              : 2.0 * hi.r);
+        const double area =
+            D == 3
+                ? std::numbers::pi * ac * ac
+                : 2.0 * ac *
+                      (params.mass_model == MassModel2D::cylinder ? params.thickness : 2.0 * hi.r);
         const double q = w.heat_flux * area;
         a.heat_rate += q;
         wall_q[i] = q;
@@ -319,7 +307,7 @@ void Simulation<D>::reduce_accumulators(int nt) {
 #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
   for (long i = 0; i < n; ++i) {
     Acc s = m_acc[0][i];
-    for (int t = 1; t < nt; ++t) add_acc(s, m_acc[t][i]);
+    for (int t = 1; t < nt; ++t) s.add(m_acc[t][i]);
     p.f[i] = p.mass[i] * g + s.f;
     p.torque[i] = s.torque;
     p.heat_rate[i] = s.heat_rate;
@@ -354,10 +342,10 @@ void Simulation<D>::update_temperatures(double dt_thermal) {
   int substeps = 1;
   if (dt_thermal > limit) {
     if (!params.thermal_substep)
-      throw NumericalError(
-          "thermal step " + std::to_string(dt_thermal) + " s exceeds the explicit stability limit " +
-          std::to_string(limit) + " s (min m c / sum H); lower the time step or thermal_interval, "
-          "or allow thermal sub-steps");
+      throw NumericalError("thermal step " + std::to_string(dt_thermal) +
+                           " s exceeds the explicit stability limit " + std::to_string(limit) +
+                           " s (min m c / sum H); lower the time step or thermal_interval, "
+                           "or allow thermal sub-steps");
     substeps = static_cast<int>(std::ceil(dt_thermal / (params.thermal_safety * limit)));
     m_thermal_substeps += substeps;
   }

@@ -16,8 +16,8 @@ namespace tdem {
 
 /// Counts from the last force evaluation.
 struct ContactStats {
-  long particle_contacts = 0;  ///< touching particle pairs
-  long wall_contacts = 0;      ///< touching particle-wall pairs
+  long particle_contacts = 0;      ///< touching particle pairs
+  long wall_contacts = 0;          ///< touching particle-wall pairs
   double max_overlap_ratio = 0.0;  ///< max delta / R_min of the pair [-]
 };
 
@@ -42,7 +42,7 @@ class Simulation {
     for (long k = 0; k < n; ++k) step();
   }
 
-  double time() const { return m_time; }        ///< simulated time [s]
+  double time() const { return m_time; }  ///< simulated time [s]
   long step_count() const { return m_steps; }
   /// Thermal sub-steps taken so far because a thermal step exceeded the stable limit.
   long thermal_substeps() const { return m_thermal_substeps; }
@@ -143,6 +143,18 @@ class Simulation {
     Spin<D> w;
     double mass;
   };
+  /// The kinematics of pair (i, j) from their records, with unit normal n = d / |d|,
+  /// d = x_j - x_i [m]: what release_contact needs of a pair that has just come apart.
+  static ContactInput<D> pair_kinematics(const Hot& hi, const Hot& hj, const Vec<D>& n) {
+    ContactInput<D> in;
+    in.n = n;
+    in.r_i = hi.r;
+    in.r_j = hj.r;
+    in.v_rel = hi.v - hj.v;
+    in.w_i = hi.w;
+    in.w_j = hj.w;
+    return in;
+  }
   /// What a force evaluation adds to a particle (one buffer per thread).
   struct Acc {
     Vec<D> f;
@@ -150,6 +162,13 @@ class Simulation {
     double heat_rate;
     double conductance_sum;
     double heat_pending;
+    void add(const Acc& b) {
+      f += b.f;
+      torque += b.torque;
+      heat_rate += b.heat_rate;
+      conductance_sum += b.conductance_sum;
+      heat_pending += b.heat_pending;
+    }
   };
   /// Per-thread sums of one force evaluation (padded against false sharing).
   struct alignas(64) Tally {
@@ -160,11 +179,11 @@ class Simulation {
 
   NeighborList<D> m_list;
   std::vector<Hot> m_hot;
-  std::vector<std::vector<Acc>> m_acc;  // per thread, per particle
-  std::vector<Tally> m_tally;           // per thread
-  std::vector<PairChunk<D>> m_chunks;   // per thread: the vectorised kernel's buffers
+  std::vector<std::vector<Acc>> m_acc;        // per thread, per particle
+  std::vector<Tally> m_tally;                 // per thread
+  std::vector<PairChunk<D>> m_chunks;         // per thread: the vectorised kernel's buffers
   std::vector<PairChunkParams> m_pair_table;  // per material pair (a * n + b)
-  std::vector<std::uint32_t> m_row_split;  // rows of thread t: [split[t], split[t+1])
+  std::vector<std::uint32_t> m_row_split;     // rows of thread t: [split[t], split[t+1])
   long m_split_builds = -1;
   std::vector<std::vector<std::uint32_t>> m_wall_candidates;  // per wall, ascending
   std::vector<Vec<D>> m_wall_point_build;  // wall points when the candidates were built
@@ -172,12 +191,12 @@ class Simulation {
   bool m_any_fixed_motion = false;
   int m_single_material = -1;  // the one material of all particles, or -1
   std::vector<std::vector<ContactHistory<D>>> m_wall_history;  // per wall, per particle
-  std::vector<std::vector<double>> m_wall_conductance;  // per wall, per particle [W/K]
-  std::vector<std::vector<double>> m_wall_flux;         // per wall, per particle inflow [W]
-  std::vector<Vec<D>> m_wall_force_old;             // wall forces of the previous step [N]
-  std::vector<double> m_conductance_sum;            // sum_j H_ij per particle [W/K]
-  std::vector<double> m_t0;                         // initial temperatures [K]
-  Vec<D> m_datum{};                                 // gravitational datum [m]
+  std::vector<std::vector<double>> m_wall_conductance;         // per wall, per particle [W/K]
+  std::vector<std::vector<double>> m_wall_flux;                // per wall, per particle inflow [W]
+  std::vector<Vec<D>> m_wall_force_old;   // wall forces of the previous step [N]
+  std::vector<double> m_conductance_sum;  // sum_j H_ij per particle [W/K]
+  std::vector<double> m_t0;               // initial temperatures [K]
+  Vec<D> m_datum{};                       // gravitational datum [m]
   double m_time = 0.0;
   long m_steps = 0;
   long m_thermal_substeps = 0;

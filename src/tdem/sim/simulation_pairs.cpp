@@ -19,14 +19,6 @@
 namespace tdem {
 
 namespace {
-template <class Acc>
-inline void add_acc(Acc& a, const Acc& b) {
-  a.f += b.f;
-  a.torque += b.torque;
-  a.heat_rate += b.heat_rate;
-  a.conductance_sum += b.conductance_sum;
-  a.heat_pending += b.heat_pending;
-}
 
 template <int D>
 inline Spin<D> spin_of(const double (&s)[kSpinComponents<D>][kPairChunk], int l) {
@@ -172,13 +164,7 @@ void Simulation<D>::pair_kernel_chunked(double dt, bool any_fixed, int single_ma
           const double r_sum = hi.r + hj.r;
           if (dist2 >= r_sum * r_sum) {
             if (history[k].active()) {
-              ContactInput<D> in;
-              in.n = d / std::sqrt(dist2);
-              in.r_i = hi.r;
-              in.r_j = hj.r;
-              in.v_rel = hi.v - hj.v;
-              in.w_i = hi.w;
-              in.w_j = hj.w;
+              const ContactInput<D> in = pair_kinematics(hi, hj, d / std::sqrt(dist2));
               double damping = 0.0, stiffness = 0.0;
               release_contact(in, history[k], dt, damping, stiffness);
               const double share_i =
@@ -222,16 +208,7 @@ void Simulation<D>::pair_kernel_chunked(double dt, bool any_fixed, int single_ma
           }
           c.stiffness[l] = h.stiffness;
           c.normal_damping[l] = h.normal_damping;
-          if (!uniform) {
-            const PairChunkParams& q = row_table[material[j]];
-            c.e2[l] = q.e2;
-            c.g8[l] = q.g8;
-            c.c_n[l] = q.c_n;
-            c.c_t[l] = q.c_t;
-            c.friction[l] = q.friction;
-            c.conductance_factor[l] = q.conductance_factor;
-            c.heat_share_i[l] = q.heat_share_i;
-          }
+          if (!uniform) c.set_params(l, row_table[material[j]]);
           c.i[l] = i;
           c.j[l] = j;
           c.k[l] = k;
@@ -291,13 +268,7 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
           const double r_sum = hi.r + hj.r;
           if (dist2 >= r_sum * r_sum) {
             if (history[k].active()) {
-              ContactInput<D> in;
-              in.n = d / std::sqrt(dist2);
-              in.r_i = hi.r;
-              in.r_j = hj.r;
-              in.v_rel = hi.v - hj.v;
-              in.w_i = hi.w;
-              in.w_j = hj.w;
+              const ContactInput<D> in = pair_kinematics(hi, hj, d / std::sqrt(dist2));
               const PairParams& pp = single ? pp0 : materials.pair(material[i], material[j]);
               double damping = 0.0, stiffness = 0.0;
               release_contact(in, history[k], dt, damping, stiffness);
@@ -355,7 +326,7 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
               in.delta > tl.max_overlap_ratio * r_min)
             tl.max_overlap_ratio = std::max(tl.max_overlap_ratio, in.delta / r_min);
         }
-        add_acc(acc[i], ai);
+        acc[i].add(ai);
       }
       m_tally[part] = tl;
     }
