@@ -3,8 +3,13 @@
 // test_scenario_limits.cpp): a case, the line its marker "# <-" sits on, and the sections
 // of a valid 3D scenario (two spheres of R = 1 mm on a floor, E = 1e7 Pa: the stable step
 // limit is t_c / 10 = 3.2e-5 s) to combine with one broken part per case.
+#include <gtest/gtest.h>
+
 #include <ostream>
 #include <string>
+
+#include "tdem/core/error.hpp"
+#include "tdem/scenario/scenario_loader.hpp"
 
 namespace tdem::test::malformed {
 
@@ -48,6 +53,26 @@ inline std::string with_wall(const std::string& wall) {
 }
 inline std::string with_particles(const std::string& p) {
   return kSim + kMat + kFloor + p;
+}
+
+/// Loads c.text as "bad.toml" and asserts the InputError: its file, line and key, the
+/// message's "bad.toml:LINE: 'KEY': " prefix, c.substring in it, and that it is one line.
+inline void expect_refused(const BadCase& c, int line) {
+  try {
+    tdem::scenario::load_scenario_text(c.text, "bad.toml", ".");
+    FAIL() << "accepted a malformed scenario";
+  } catch (const tdem::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(e.file(), "bad.toml");
+    EXPECT_EQ(e.line(), line) << msg;
+    EXPECT_EQ(e.key(), c.key) << msg;
+    EXPECT_NE(msg.find("bad.toml:" + std::to_string(line) + ": "), std::string::npos) << msg;
+    if (*c.key) {
+      EXPECT_NE(msg.find(std::string("'") + c.key + "': "), std::string::npos) << msg;
+    }
+    EXPECT_NE(msg.find(c.substring), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "not one line: " << msg;
+  }
 }
 
 }  // namespace tdem::test::malformed

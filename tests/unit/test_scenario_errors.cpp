@@ -138,20 +138,7 @@ TEST_P(ScenarioErrors, ThrowsInputErrorWithFileLineAndKey) {
   const BadCase& c = GetParam();
   const int line = c.line > 0 ? c.line : marker_line(c.text);
   ASSERT_GT(line, 0) << "test case without a marker";
-  try {
-    tdem::scenario::load_scenario_text(c.text, "bad.toml", ".");
-    FAIL() << "accepted a malformed scenario";
-  } catch (const tdem::InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(e.file(), "bad.toml");
-    EXPECT_EQ(e.line(), line) << msg;
-    EXPECT_EQ(e.key(), c.key) << msg;
-    EXPECT_NE(msg.find("bad.toml:" + std::to_string(line) + ": "), std::string::npos) << msg;
-    if (*c.key) {
-      EXPECT_NE(msg.find(std::string("'") + c.key + "': "), std::string::npos) << msg;
-    }
-    EXPECT_NE(msg.find(c.substring), std::string::npos) << msg;
-  }
+  expect_refused(c, line);
 }
 
 INSTANTIATE_TEST_SUITE_P(ScenarioMalformed, ScenarioErrors, ::testing::ValuesIn(bad_cases()),

@@ -172,21 +172,7 @@ TEST_P(ScenarioLimits, ThrowsInputErrorWithFileLineAndKey) {
   const int line = marker_line(c.text);
   ASSERT_GT(line, 0) << "test case without a marker";
   const auto start = std::chrono::steady_clock::now();
-  try {
-    load_scenario_text(c.text, "bad.toml", ".");
-    FAIL() << "accepted a malformed scenario";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(e.file(), "bad.toml");
-    EXPECT_EQ(e.line(), line) << msg;
-    EXPECT_EQ(e.key(), c.key) << msg;
-    EXPECT_NE(msg.find("bad.toml:" + std::to_string(line) + ": "), std::string::npos) << msg;
-    if (*c.key) {
-      EXPECT_NE(msg.find(std::string("'") + c.key + "': "), std::string::npos) << msg;
-    }
-    EXPECT_NE(msg.find(c.substring), std::string::npos) << msg;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << "not one line: " << msg;
-  }
+  expect_refused(c, line);
   // refused up front, not after trying: even the 1e8-particle requests answer at once
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 20.0);
 }
