@@ -53,9 +53,11 @@ void check_random_packing(unsigned seed) {
   auto mark = [&] {
     for (std::uint32_t i = 0; i + 1 < list.offsets().size(); ++i)
       for (std::uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
-        list.history()[k].xi = tdem::Vec<D>{};
-        list.history()[k].xi[0] = i;
-        list.history()[k].xi[1] = list.partners()[k];
+        tdem::ContactHistory<D> h;
+        h.xi[0] = i;
+        h.xi[1] = list.partners()[k];
+        h.normal_damping = 1.0 + k;  // every column is carried
+        list.history().set(k, h);
       }
   };
   mark();
@@ -73,10 +75,11 @@ void check_random_packing(unsigned seed) {
         for (std::uint32_t k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k) {
           const auto j = list.partners()[k];
           if (before.count({i, j})) {
-            ASSERT_EQ(list.history()[k].xi[0], i);
-            ASSERT_EQ(list.history()[k].xi[1], j);
+            ASSERT_EQ(list.history().get(k).xi[0], i);
+            ASSERT_EQ(list.history().get(k).xi[1], j);
+            ASSERT_GT(list.history().get(k).normal_damping, 0.0);
           } else {
-            ASSERT_EQ(list.history()[k].xi, tdem::Vec<D>{});
+            ASSERT_FALSE(list.history().active(k));
           }
         }
       mark();
@@ -90,8 +93,12 @@ void check_random_packing(unsigned seed) {
   EXPECT_GE(rebuilds, 20);
 }
 
-TEST(NeighborList, MatchesBruteForce3D) { check_random_packing<3>(1); }
-TEST(NeighborList, MatchesBruteForce2D) { check_random_packing<2>(2); }
+TEST(NeighborList, MatchesBruteForce3D) {
+  check_random_packing<3>(1);
+}
+TEST(NeighborList, MatchesBruteForce2D) {
+  check_random_packing<2>(2);
+}
 
 TEST(NeighborList, StrayParticleDoesNotBlowUpGrid) {
   std::vector<tdem::Vec3> x = {{{0, 0, 0}}, {{0.0015, 0, 0}}, {{1e3, 1e3, 1e3}}};

@@ -1,7 +1,8 @@
-// The vectorised chunk kernel of the engine's pair loop (src/tdem/sim/pair_chunk.hpp) against
-// the reference contact law tdem::evaluate_contact, contact by contact, to round-off: random
-// contacts in stick and in gross slip, with and without history, one material for the whole
-// chunk and constants per pair, 2D and 3D.
+// The vectorised contact law of the engine's pair loop (evaluate_pair_lane,
+// src/tdem/sim/pair_chunk.hpp) against the reference contact law tdem::evaluate_contact,
+// contact by contact, to round-off: random contacts in stick and in gross slip, with and
+// without history, one material and two, 2D and 3D; and what it books for a contact that
+// opens against release_contact.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,9 +36,8 @@ void compare_with_reference(bool per_pair, double friction, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0), u01(0.0, 1.0);
 
-  auto chunk = std::make_unique<PairChunk<D>>();
-  PairChunk<D>& c = *chunk;
-  const int count = kPairChunk - 3;  // a partial chunk (the vector loop's remainder too)
+  const int count = kPairChunk - 3;
+  std::vector<PairLane<D>> lanes(count);
   std::vector<ContactInput<D>> in(count);
   std::vector<ContactHistory<D>> hist(count);
   std::vector<int> mat_j(count);
@@ -80,67 +80,83 @@ void compare_with_reference(bool per_pair, double friction, unsigned seed) {
       h.normal_damping = 1e-3 * u(rng);
     }
     mat_j[l] = per_pair ? l % 2 : 0;
-    // the chunk's copy
+    // the lane's copy
+    PairLane<D>& c = lanes[l];
     for (int a = 0; a < D; ++a) {
-      c.d[a][l] = d[a];
-      c.v_rel[a][l] = x.v_rel[a];
-      c.xi[a][l] = h.xi[a];
-      c.tangential_damping[a][l] = h.tangential_damping[a];
+      c.d[a] = d[a];
+      c.v_rel[a] = x.v_rel[a];
+      c.xi[a] = h.xi[a];
+      c.tangential_damping[a] = h.tangential_damping[a];
     }
-    c.r_i[l] = r_i;
-    c.r_j[l] = r_j;
-    c.m_num[l] = m_i * m_j;
-    c.m_den[l] = m_i + m_j;
+    c.r_i = r_i;
+    c.r_j = r_j;
+    c.m_num = m_i * m_j;
+    c.m_den = m_i + m_j;
     const Spin<D> w_lever = r_i * x.w_i + r_j * x.w_j;
     if constexpr (D == 3) {
-      for (int a = 0; a < 3; ++a) c.w_lever[a][l] = w_lever[a];
+      for (int a = 0; a < 3; ++a) c.w_lever[a] = w_lever[a];
     } else {
-      c.w_lever[0][l] = w_lever;
+      c.w_lever[0] = w_lever;
     }
-    c.stiffness[l] = h.stiffness;
-    c.normal_damping[l] = h.normal_damping;
-    c.set_params(l, PairChunkParams::of(materials.pair(0, mat_j[l]), opt));
+    c.stiffness = h.stiffness;
+    c.normal_damping = h.normal_damping;
   }
-  const PairChunkParams uniform = PairChunkParams::of(materials.pair(0, 0), opt);
-  if (per_pair)
-    evaluate_pair_chunk<D, true>(c, count, uniform, dt);
-  else
-    evaluate_pair_chunk<D, false>(c, count, uniform, dt);
+  // the lanes as the engine's vector loop runs them
+#pragma omp simd
+  for (int l = 0; l < count; ++l)
+    evaluate_pair_lane<D>(lanes[l], PairChunkParams::of(materials.pair(0, mat_j[l]), opt), dt);
 
   for (int l = 0; l < count; ++l) {
     const PairParams& pp = materials.pair(0, mat_j[l]);
+    // what release_contact would book, from the entry history
+    {
+      ContactHistory<D> h0 = hist[l];
+      double damping = 0.0, stiffness = 0.0;
+      release_contact(in[l], h0, dt, damping, stiffness);
+      const double scale = hist[l].spring_energy() + 1e-30;
+      expect_close(lanes[l].release_damping, damping, std::abs(damping) + scale, "release damping",
+                   l);
+      expect_close(lanes[l].release_stiffness, stiffness, std::abs(stiffness) + scale,
+                   "release stiffness", l);
+      if (l % 3 == 0) {  // no history: releasing books nothing
+        EXPECT_EQ(lanes[l].release_damping, 0.0);
+        EXPECT_EQ(lanes[l].release_stiffness, 0.0);
+      }
+    }
     const ContactOutput<D> out = evaluate_contact(in[l], pp, opt, hist[l], dt);
     const ContactHistory<D>& h = hist[l];
     (out.slip_heat != 0.0 ? slipping : sticking) += 1;
     const double f_scale = out.normal_force;
     for (int a = 0; a < D; ++a) {
-      expect_close(c.force[a][l], out.force[a], f_scale, "force", l);
-      expect_close(c.xi[a][l], h.xi[a], norm(h.xi), "spring", l);
-      expect_close(c.tangential_damping[a][l], h.tangential_damping[a], f_scale,
+      expect_close(lanes[l].force[a], out.force[a], f_scale, "force", l);
+      expect_close(lanes[l].xi[a], h.xi[a], norm(h.xi), "spring", l);
+      expect_close(lanes[l].tangential_damping[a], h.tangential_damping[a], f_scale,
                    "tangential damping", l);
     }
     const double lever_scale = f_scale;
     if constexpr (D == 3) {
       for (int a = 0; a < 3; ++a) {
-        expect_close(in[l].r_i * c.lever[a][l], out.torque_i[a], in[l].r_i * lever_scale,
+        expect_close(in[l].r_i * lanes[l].lever[a], out.torque_i[a], in[l].r_i * lever_scale,
                      "torque i", l);
-        expect_close(in[l].r_j * c.lever[a][l], out.torque_j[a], in[l].r_j * lever_scale,
+        expect_close(in[l].r_j * lanes[l].lever[a], out.torque_j[a], in[l].r_j * lever_scale,
                      "torque j", l);
       }
     } else {
-      expect_close(in[l].r_i * c.lever[0][l], out.torque_i, in[l].r_i * lever_scale, "torque i", l);
-      expect_close(in[l].r_j * c.lever[0][l], out.torque_j, in[l].r_j * lever_scale, "torque j", l);
+      expect_close(in[l].r_i * lanes[l].lever[0], out.torque_i, in[l].r_i * lever_scale, "torque i",
+                   l);
+      expect_close(in[l].r_j * lanes[l].lever[0], out.torque_j, in[l].r_j * lever_scale, "torque j",
+                   l);
     }
-    expect_close(c.stiffness[l], h.stiffness, 0.0, "stiffness", l);
-    expect_close(c.normal_damping[l], h.normal_damping, f_scale, "normal damping", l);
-    expect_close(c.delta[l], in[l].delta, 0.0, "overlap", l);
-    expect_close(c.conductance[l], out.conductance, 0.0, "conductance", l);
+    expect_close(lanes[l].stiffness, h.stiffness, 0.0, "stiffness", l);
+    expect_close(lanes[l].normal_damping, h.normal_damping, f_scale, "normal damping", l);
+    expect_close(lanes[l].delta, in[l].delta, 0.0, "overlap", l);
+    expect_close(lanes[l].conductance, out.conductance, 0.0, "conductance", l);
     // energies: terms of order F v dt and F delta cancel in part
     const double e_scale = f_scale * (0.1 * dt + in[l].delta);
-    expect_close(c.elastic[l], out.elastic_energy, e_scale, "elastic energy", l);
-    expect_close(c.slip_heat[l], out.slip_heat, e_scale, "slip heat", l);
-    expect_close(c.damping_work[l], out.damping_work, e_scale, "damping work", l);
-    expect_close(c.stiffness_work[l], out.stiffness_work, e_scale, "stiffness work", l);
+    expect_close(lanes[l].elastic, out.elastic_energy, e_scale, "elastic energy", l);
+    expect_close(lanes[l].slip_heat, out.slip_heat, e_scale, "slip heat", l);
+    expect_close(lanes[l].damping_work, out.damping_work, e_scale, "damping work", l);
+    expect_close(lanes[l].stiffness_work, out.stiffness_work, e_scale, "stiffness work", l);
   }
   if (friction > 0.0) {
     EXPECT_GT(slipping, 5);

@@ -1,5 +1,6 @@
 // The step with 1 and with several OpenMP threads: the same run to round-off (positions,
-// velocities, temperatures, the ledger), and a given thread count reproducible bit for bit.
+// velocities, temperatures, the ledger), and a given thread count reproducible bit for bit;
+// the vectorised pair kernel against the scalar reference loop, to round-off.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,7 +16,7 @@ using namespace tdem;
 /// A dense, slightly compressed and shaken FCC packing of 2 materials in a box of 5 walls
 /// (open top, one hot wall), some particles held: every kernel path runs, contacts open
 /// and close.
-Simulation<3> dense_packing(int threads) {
+Simulation<3> dense_packing(int threads, bool reference_kernel = false) {
   Simulation<3> sim;
   const int iron = sim.materials.add(validation::make_material("iron", 1e8, 0.29, 7800, 0.5, 0.3));
   const int steel = sim.materials.add(validation::make_material("steel", 2e8, 0.3, 7850, 0.6, 0.4));
@@ -28,10 +29,11 @@ Simulation<3> dense_packing(int threads) {
     for (int j = 0; j < 2 * nx; ++j)
       for (int i = 0; i < 2 * nx; ++i) {
         if ((i + j + k) % 2) continue;
-        const Vec3 x{{i * a / 2 + 1e-6 * u(rng), j * a / 2 + 1e-6 * u(rng), k * a / 2 + 1e-6 * u(rng)}};
-        const std::size_t p = sim.particles.add(x, r * (1.0 + 0.01 * u(rng)),
-                                                (i + k) % 3 == 0 ? steel : iron,
-                                                300.0 + 400.0 * (k < 6) + 10.0 * u(rng));
+        const Vec3 x{
+            {i * a / 2 + 1e-6 * u(rng), j * a / 2 + 1e-6 * u(rng), k * a / 2 + 1e-6 * u(rng)}};
+        const std::size_t p =
+            sim.particles.add(x, r * (1.0 + 0.01 * u(rng)), (i + k) % 3 == 0 ? steel : iron,
+                              300.0 + 400.0 * (k < 6) + 10.0 * u(rng));
         sim.particles.v[p] = Vec3{{0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)}};
         if (k == 0 && i % 4 == 0) sim.particles.flags[p] |= kFixedMotion;
       }
@@ -56,6 +58,7 @@ Simulation<3> dense_packing(int threads) {
   sim.params.skin = 2e-4;
   sim.params.damping_heat = true;
   sim.params.threads = threads;
+  sim.params.reference_pair_kernel = reference_kernel;
   sim.setup();
   return sim;
 }
@@ -99,6 +102,19 @@ TEST(Threading, OneAndSeveralThreadsAgreeToRoundOff) {
   // the run did something: contacts opened and heat was made
   EXPECT_GT(serial.ledger().friction_heat + serial.ledger().damping_heat, 0.0);
   EXPECT_GT(serial.ledger().heat_walls, 0.0);
+}
+
+// The vectorised pair kernel against the scalar loop over evaluate_contact (both
+// materials, held particles, contacts that open): the same run to round-off.
+TEST(Threading, VectorisedKernelMatchesTheScalarReference) {
+  Simulation<3> reference = dense_packing(1, true);
+  reference.run(400);
+  for (int threads : {1, 2}) {
+    Simulation<3> vectorised = dense_packing(threads);
+    vectorised.run(400);
+    expect_same(reference, vectorised, 1e-9);
+  }
+  EXPECT_NE(reference.ledger().mindlin_work, 0.0);  // tangential stiffness changed work
 }
 
 TEST(Threading, AGivenThreadCountIsReproducible) {

@@ -11,7 +11,7 @@
 namespace tdem::io {
 
 /// Format version of the payload; a checkpoint of another version is refused.
-constexpr std::uint32_t kCheckpointVersion = 1;
+constexpr std::uint32_t kCheckpointVersion = 2;  // 2: contact history stored as columns
 
 /// FNV-1a 64-bit hash of bytes.
 std::uint64_t fnv1a64(const void* data, std::size_t size);

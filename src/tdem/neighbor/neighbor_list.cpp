@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace tdem {
 
@@ -27,7 +28,7 @@ void NeighborList<D>::build(const std::vector<Vec<D>>& x, const std::vector<doub
   if (n == 0) {
     m_offsets = m_new_offsets;
     m_partners.clear();
-    m_history.clear();
+    m_history.assign_empty(0);
     m_conductance.clear();
     m_x_build.clear();
     m_r_build.clear();
@@ -85,7 +86,8 @@ void NeighborList<D>::build(const std::vector<Vec<D>>& x, const std::vector<doub
   m_cell_items.resize(n);
   {
     std::vector<std::uint32_t> fill(m_cell_start.begin(), m_cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) m_cell_items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i)
+      m_cell_items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   // Rows: for each i, partners j > i in the 3^D surrounding cells, sorted by j.
@@ -122,7 +124,7 @@ void NeighborList<D>::build(const std::vector<Vec<D>>& x, const std::vector<doub
   }
 
   // Carry the history over: rows of old and new list are both sorted by partner.
-  m_new_history.assign(m_new_partners.size(), ContactHistory<D>{});
+  m_new_history.assign_empty(m_new_partners.size());
   std::vector<double> new_conductance(m_new_partners.size(), 0.0);
   if (m_offsets.size() == n + 1) {
     for (std::size_t i = 0; i < n; ++i) {
@@ -130,7 +132,7 @@ void NeighborList<D>::build(const std::vector<Vec<D>>& x, const std::vector<doub
       for (std::uint32_t b = m_new_offsets[i]; b < m_new_offsets[i + 1]; ++b) {
         while (a < a_end && m_partners[a] < m_new_partners[b]) ++a;
         if (a < a_end && m_partners[a] == m_new_partners[b]) {
-          m_new_history[b] = m_history[a];
+          m_new_history.copy_slot(b, m_history, a);
           new_conductance[b] = m_conductance[a];
         }
       }
@@ -138,7 +140,7 @@ void NeighborList<D>::build(const std::vector<Vec<D>>& x, const std::vector<doub
   }
   m_offsets.swap(m_new_offsets);
   m_partners.swap(m_new_partners);
-  m_history.swap(m_new_history);
+  std::swap(m_history, m_new_history);
   m_conductance.swap(new_conductance);
   m_x_build = x;
   m_r_build = r;

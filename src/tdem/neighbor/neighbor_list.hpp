@@ -32,9 +32,10 @@ class NeighborList {
   const std::vector<std::uint32_t>& partners() const { return m_partners; }
   long builds() const { return m_builds; }
 
-  /// Contact history per listed pair; cleared for pairs not in contact.
-  std::vector<ContactHistory<D>>& history() { return m_history; }
-  const std::vector<ContactHistory<D>>& history() const { return m_history; }
+  /// Contact history per listed pair, as columns over the pair slots; cleared for pairs not
+  /// in contact.
+  ContactHistoryColumns<D>& history() { return m_history; }
+  const ContactHistoryColumns<D>& history() const { return m_history; }
   /// Conductance per listed pair from the last force evaluation [W/K]; 0 when apart.
   std::vector<double>& conductance() { return m_conductance; }
   const std::vector<double>& conductance() const { return m_conductance; }
@@ -51,13 +52,13 @@ class NeighborList {
   long m_builds = 0;
   std::vector<std::uint32_t> m_offsets;   // CSR row starts, size N + 1
   std::vector<std::uint32_t> m_partners;  // partner index j > i
-  std::vector<ContactHistory<D>> m_history;
+  ContactHistoryColumns<D> m_history;
   std::vector<double> m_conductance;
-  std::vector<Vec<D>> m_x_build;          // positions at the last build
-  std::vector<double> m_r_build;          // radii at the last build
+  std::vector<Vec<D>> m_x_build;  // positions at the last build
+  std::vector<double> m_r_build;  // radii at the last build
   // scratch reused between builds (no allocation in steady state)
   std::vector<std::uint32_t> m_cell_start, m_cell_items, m_new_offsets, m_new_partners;
-  std::vector<ContactHistory<D>> m_new_history;
+  ContactHistoryColumns<D> m_new_history;
 };
 
 }  // namespace tdem

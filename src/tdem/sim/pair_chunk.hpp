@@ -1,10 +1,10 @@
 #pragma once
 // The vectorisable middle of the engine's pair kernel: the Hertz–Mindlin law of
 // tdem::evaluate_contact (src/tdem/contact/hertz_mindlin.hpp) without rolling resistance,
-// written over a chunk of touching pairs held as structure-of-arrays buffers, branch-free, so
-// that the compiler evaluates several contacts per instruction (2 lanes with SSE2, 4 with
-// AVX2, 8 with AVX-512). The pair kernel gathers the pairs' inputs and histories into a
-// chunk, calls evaluate_pair_chunk, and scatters the results (simulation_pairs.cpp).
+// written for one pair (evaluate_pair_lane) without a branch, so that the pair kernel's loop
+// over a chunk of list slots evaluates several contacts per instruction (2 lanes with SSE2,
+// 4 with AVX2, 8 with AVX-512; simulation_pairs.cpp), and the buffer that loop hands to the
+// scatter into the particles' accumulators (PairBlock).
 //
 // Same physics as evaluate_contact to round-off: the divisions of one contact are merged into
 // one (1/d, R* and m* from one reciprocal), and the two Coulomb cut-backs (gross slip, and
@@ -18,12 +18,24 @@
 
 namespace tdem {
 
-/// Pairs per chunk: the buffers (~45 doubles per pair) stay in the L1 cache.
+/// List slots per chunk of the pair kernel: its buffer (45 doubles per slot in 3D) stays in L1.
 inline constexpr int kPairChunk = 64;
 
 /// Components of a spin: 3 in 3D, 1 (about z) in 2D.
 template <int D>
 inline constexpr int kSpinComponents = D == 3 ? 3 : 1;
+
+/// What the pair kernel reads of a particle, packed into one record: two cache lines in 3D
+/// (96 bytes), one in 2D (64 bytes, aligned), instead of one line from each of six arrays.
+template <int D>
+struct alignas(D == 2 ? 64 : 8) PairParticle {
+  Vec<D> x;            ///< centre [m]
+  double r;            ///< radius [m]
+  Vec<D> v;            ///< [m/s]
+  double temperature;  ///< [K]
+  Spin<D> w;           ///< [rad/s]
+  double mass;         ///< [kg]
+};
 
 /// Material constants of one material pair, as the chunk kernel uses them.
 struct PairChunkParams {
@@ -42,194 +54,226 @@ struct PairChunkParams {
   }
 };
 
-/// One chunk of touching pairs, each seen from i towards j.
+/// The pair kernel's buffer for one chunk of list slots (one per thread): the gather pass
+/// writes the inputs, the law's vector loop the results, which the scatter adds to the
+/// particles' accumulators. Slots whose pair is apart get zero results, or the heat that
+/// releasing the contact books.
 template <int D>
-struct alignas(64) PairChunk {
+struct alignas(64) PairBlock {
   static constexpr int S = kSpinComponents<D>;
   static constexpr int N = kPairChunk;
   // inputs
-  alignas(64) double d[D][N];        ///< x_j - x_i [m]
-  alignas(64) double r_i[N];         ///< radius of i [m]
-  alignas(64) double r_j[N];         ///< radius of j [m]
-  alignas(64) double m_num[N];       ///< m* = m_num / m_den [kg^2]
-  alignas(64) double m_den[N];       ///< [kg]
-  alignas(64) double v_rel[D][N];    ///< v_i - v_j [m/s]
-  alignas(64) double w_lever[S][N];  ///< R_i w_i + R_j w_j [m/s]
-  // history in and out (ContactHistory's fields)
-  alignas(64) double xi[D][N];                  ///< tangential spring [m]
-  alignas(64) double stiffness[N];              ///< s_t [N/m]
-  alignas(64) double tangential_damping[D][N];  ///< [N]
-  alignas(64) double normal_damping[N];         ///< [N]
+  alignas(64) double d[D][N];              ///< x_j - x_i [m]
+  alignas(64) double v_rel[D][N];          ///< v_i - v_j [m/s]
+  alignas(64) double w_lever[S][N];        ///< R_i w_i + R_j w_j [m/s]
+  alignas(64) double r_i[N];               ///< [m]
+  alignas(64) double r_j[N];               ///< [m]
+  alignas(64) double m_num[N];             ///< m* = m_num / m_den [kg^2]
+  alignas(64) double m_den[N];             ///< [kg]
+  alignas(64) double touching[N];          ///< 1 where the pair touches, else 0
+  alignas(64) double temperature_drop[N];  ///< T_i - T_j [K]
   // material constants per pair (used when the particles have several materials)
-  alignas(64) double e2[N];                  ///< 2 E* [Pa]
-  alignas(64) double g8[N];                  ///< 8 G* [Pa]
-  alignas(64) double c_n[N];                 ///< DampingConstants::c_n
-  alignas(64) double c_t[N];                 ///< DampingConstants::c_t
-  alignas(64) double friction[N];            ///< mu [-]
-  alignas(64) double conductance_factor[N];  ///< H / a [W/(m K)]
-  alignas(64) double heat_share_i[N];        ///< share of the dissipated heat of i [-]
-  // outputs
-  alignas(64) double force[D][N];        ///< force on i [N]
-  alignas(64) double lever[S][N];        ///< n x f_t [N]: torque on i is R_i lever, on j R_j lever
-  alignas(64) double delta[N];           ///< overlap [m]
-  alignas(64) double conductance[N];     ///< H [W/K]
-  alignas(64) double elastic[N];         ///< stored elastic energy [J]
-  alignas(64) double slip_heat[N];       ///< [J]
-  alignas(64) double damping_work[N];    ///< [J]
-  alignas(64) double stiffness_work[N];  ///< [J]
-  // bookkeeping of the scatter
-  std::uint32_t i[N], j[N], k[N];  ///< particles and list slot of each pair
+  alignas(64) double e2[N], g8[N], c_n[N], c_t[N], friction_coefficient[N];
+  alignas(64) double conductance_factor[N], heat_share_i[N];
+  // results
+  alignas(64) double force[D][N];     ///< force on i [N] (on j: minus that)
+  alignas(64) double torque_i[S][N];  ///< [N m]
+  alignas(64) double torque_j[S][N];  ///< [N m]
+  alignas(64) double heat_flow[N];    ///< conduction from i to j [W]
+  alignas(64) double conductance[N];  ///< H [W/K]
+  alignas(64) double heat_i[N];       ///< dissipated heat deposited in i [J]
+  alignas(64) double heat_j[N];       ///< dissipated heat deposited in j [J]
+  // the thread's sums
+  alignas(64) double elastic[N];        ///< stored elastic energy [J]
+  alignas(64) double friction[N];       ///< slip heat [J]
+  alignas(64) double damping[N];        ///< damping work, of contacts released too [J]
+  alignas(64) double stiffness[N];      ///< stiffness-change work [J]
+  alignas(64) double overlap_ratio[N];  ///< delta / min(R_i, R_j) [-]
 
-  /// The material constants of pair l (several materials: the kernel's kPerPair).
   void set_params(int l, const PairChunkParams& q) {
     e2[l] = q.e2;
     g8[l] = q.g8;
     c_n[l] = q.c_n;
     c_t[l] = q.c_t;
-    friction[l] = q.friction;
+    friction_coefficient[l] = q.friction;
     conductance_factor[l] = q.conductance_factor;
     heat_share_i[l] = q.heat_share_i;
   }
+  PairChunkParams params(int l) const {
+    return {e2[l],          g8[l], c_n[l], c_t[l], friction_coefficient[l], conductance_factor[l],
+            heat_share_i[l]};
+  }
 };
 
-/// Evaluates pairs [0, count) of the chunk and advances their histories by dt [s]: with
-/// kPerPair the material constants of each pair are read from the chunk, else all pairs
-/// have those of `pp`.
-template <int D, bool kPerPair = false>
-inline void evaluate_pair_chunk(PairChunk<D>& c, int count, const PairChunkParams& pp, double dt) {
+/// One touching pair as the contact law sees it, seen from i towards j: the inputs, the
+/// history (the previous step's on entry, the new one on return) and the results.
+template <int D>
+struct PairLane {
+  static constexpr int S = kSpinComponents<D>;
+  // inputs
+  double d[D];        ///< x_j - x_i [m]
+  double v_rel[D];    ///< v_i - v_j [m/s]
+  double w_lever[S];  ///< R_i w_i + R_j w_j [m/s]
+  double r_i, r_j;    ///< radii [m]
+  double m_num;       ///< m* = m_num / m_den [kg^2]
+  double m_den;       ///< [kg]
+  // history (ContactHistory's fields)
+  double xi[D];                  ///< tangential spring [m]
+  double stiffness;              ///< s_t [N/m]
+  double tangential_damping[D];  ///< [N]
+  double normal_damping;         ///< [N]
+  // results
+  double force[D];        ///< force on i [N]
+  double lever[S];        ///< n x f_t [N]: torque on i is R_i lever, on j R_j lever
+  double delta;           ///< overlap [m]
+  double conductance;     ///< H [W/K]
+  double elastic;         ///< stored elastic energy [J]
+  double slip_heat;       ///< [J]
+  double damping_work;    ///< [J]
+  double stiffness_work;  ///< [J]
+  // what release_contact books for this pair if it has just come apart (from the entry
+  // history; both 0 without history)
+  double release_damping;    ///< [J]
+  double release_stiffness;  ///< [J]
+};
+
+/// The contact law of one pair (the body of the vector loops: no branch, every lane
+/// computes the same arithmetic). Advances the history by dt [s].
+template <int D>
+[[gnu::always_inline]] inline void evaluate_pair_lane(PairLane<D>& c, const PairChunkParams& pp,
+                                                      double dt) {
   // guards the divisions of lanes whose result is not selected (smallest normal double)
   constexpr double kTiny = std::numeric_limits<double>::min();
-#pragma omp simd
-  for (int l = 0; l < count; ++l) {
-    double d[D], v[D], xi[D], n[D];
-    for (int a = 0; a < D; ++a) {
-      d[a] = c.d[a][l];
-      v[a] = c.v_rel[a][l];
-      xi[a] = c.xi[a][l];
-    }
-    double dist2 = 0.0;
-    for (int a = 0; a < D; ++a) dist2 += d[a] * d[a];
-    const double dist = std::sqrt(dist2);
-    const double ri = c.r_i[l], rj = c.r_j[l], r_sum = ri + rj, m_den = c.m_den[l];
-    // one division for 1/d, R* = R_i R_j / (R_i + R_j) and m* = m_num / m_den
-    const double inv = 1.0 / (dist * r_sum * m_den);
-    const double inv_dist = r_sum * m_den * inv;
-    for (int a = 0; a < D; ++a) n[a] = d[a] * inv_dist;
-    const double delta = r_sum - dist;
-    const double r_eff = ri * rj * (dist * m_den) * inv;
-    const double m_eff = c.m_num[l] * (dist * r_sum) * inv;
-
-    const double e2 = kPerPair ? c.e2[l] : pp.e2, g8 = kPerPair ? c.g8[l] : pp.g8;
-    const double c_n = kPerPair ? c.c_n[l] : pp.c_n, c_t = kPerPair ? c.c_t[l] : pp.c_t;
-    const double mu = kPerPair ? c.friction[l] : pp.friction;
-    const double h_factor = kPerPair ? c.conductance_factor[l] : pp.conductance_factor;
-    const double a_c = std::sqrt(r_eff * delta);  // contact radius [m]
-    const double s_n = e2 * a_c, s_t = g8 * a_c;
-    const double sqrt_am = std::sqrt(a_c * m_eff);
-    const double gamma_n = c_n * sqrt_am, gamma_t = c_t * sqrt_am;
-
-    // normal
-    double delta_dot = 0.0;
-    for (int a = 0; a < D; ++a) delta_dot += v[a] * n[a];
-    const double f_elastic = (2.0 / 3.0) * s_n * delta;
-    const double f_n_raw = f_elastic + gamma_n * delta_dot;
-    const double f_n = std::max(f_n_raw, 0.0);
-    const double f_nd = f_n - f_elastic;
-    double damping = 0.5 * (c.normal_damping[l] + f_nd) * delta_dot * dt;
-
-    // tangential velocity of the contact points: v_rel + w_lever x n, less its normal part
-    double v_c[D];
-    if constexpr (D == 3) {
-      const double w0 = c.w_lever[0][l], w1 = c.w_lever[1][l], w2 = c.w_lever[2][l];
-      v_c[0] = v[0] + (w1 * n[2] - w2 * n[1]);
-      v_c[1] = v[1] + (w2 * n[0] - w0 * n[2]);
-      v_c[2] = v[2] + (w0 * n[1] - w1 * n[0]);
-    } else {
-      const double w = c.w_lever[0][l];
-      v_c[0] = v[0] + -w * n[1];
-      v_c[1] = v[1] + w * n[0];
-    }
-    double vcn = 0.0;
-    for (int a = 0; a < D; ++a) vcn += v_c[a] * n[a];
-    double v_t[D];
-    for (int a = 0; a < D; ++a) v_t[a] = v_c[a] - vcn * n[a];
-
-    // the spring: previous force and energy, rotation into the tangent plane, stretch
-    const double st_old = c.stiffness[l];
-    double xi_len2_old = 0.0, xin = 0.0;
-    for (int a = 0; a < D; ++a) {
-      xi_len2_old += xi[a] * xi[a];
-      xin += xi[a] * n[a];
-    }
-    double spring_old_v = 0.0;  // f_s,old . v_t with f_s,old = -s_t,old xi_old
-    for (int a = 0; a < D; ++a) spring_old_v += (-st_old * xi[a]) * v_t[a];
-    const double spring_energy_old = 0.5 * st_old * xi_len2_old;
-    for (int a = 0; a < D; ++a) xi[a] -= xin * n[a];
-    double len2 = 0.0;
-    for (int a = 0; a < D; ++a) len2 += xi[a] * xi[a];
-    // (len2 = 0: the projected spring is zero and stays zero; no branch in the loop)
-    const double rot = std::sqrt(xi_len2_old / std::max(len2, kTiny));
-    for (int a = 0; a < D; ++a) xi[a] = xi[a] * rot + v_t[a] * dt;
-
-    // Coulomb: gross slip cuts the spring back; in stick spring + dashpot is capped
-    const double f_max = mu * f_n, f_max2 = f_max * f_max;
-    double fs[D], ft[D];
-    double fs2 = 0.0, ft2 = 0.0;
-    for (int a = 0; a < D; ++a) {
-      fs[a] = -s_t * xi[a];
-      fs2 += fs[a] * fs[a];
-    }
-    for (int a = 0; a < D; ++a) {
-      ft[a] = fs[a] - gamma_t * v_t[a];
-      ft2 += ft[a] * ft[a];
-    }
-    // gross slip as a 0/1 factor: the selections below are arithmetic, exact for finite
-    // values (1 x + 0 y = x), and the loop has no branch
-    const double slide = fs2 > f_max2 ? 1.0 : 0.0, stick = 1.0 - slide;
-    const double len2_cut = slide * fs2 + stick * ft2;
-    // f_max / |f| < 1 exactly when the force is cut back (no branch in the loop)
-    const double scale = std::min(1.0, f_max / std::sqrt(std::max(len2_cut, kTiny)));
-    const double s_xi = slide * scale + stick, s_ft = slide + stick * scale;
-    double xi_len2 = 0.0, td_v = 0.0, sp_v = 0.0;
-    for (int a = 0; a < D; ++a) {
-      xi[a] *= s_xi;
-      fs[a] *= s_xi;
-      ft[a] = slide * fs[a] + stick * (ft[a] * s_ft);
-      xi_len2 += xi[a] * xi[a];
-    }
-    double f_td[D];
-    for (int a = 0; a < D; ++a) {
-      f_td[a] = ft[a] - fs[a];
-      td_v += (c.tangential_damping[a][l] + f_td[a]) * v_t[a];
-      sp_v += fs[a] * v_t[a];
-    }
-    const double spring_energy = 0.5 * s_t * xi_len2;
-    damping -= 0.5 * td_v * dt;
-    const double spring_excess =
-        -0.5 * (spring_old_v + sp_v) * dt - (spring_energy - spring_energy_old);
-
-    // results and the new history
-    for (int a = 0; a < D; ++a) {
-      c.xi[a][l] = xi[a];
-      c.tangential_damping[a][l] = f_td[a];
-      c.force[a][l] = ft[a] - f_n * n[a];
-    }
-    if constexpr (D == 3) {
-      c.lever[0][l] = n[1] * ft[2] - n[2] * ft[1];
-      c.lever[1][l] = n[2] * ft[0] - n[0] * ft[2];
-      c.lever[2][l] = n[0] * ft[1] - n[1] * ft[0];
-    } else {
-      c.lever[0][l] = n[0] * ft[1] - n[1] * ft[0];
-    }
-    c.stiffness[l] = s_t;
-    c.normal_damping[l] = f_nd;
-    c.delta[l] = delta;
-    c.conductance[l] = h_factor * a_c;
-    c.elastic[l] = 0.4 * f_elastic * delta + spring_energy;
-    c.slip_heat[l] = slide * spring_excess;
-    c.stiffness_work[l] = stick * spring_excess;
-    c.damping_work[l] = damping;
+  double d[D], v[D], xi[D], n[D];
+  for (int a = 0; a < D; ++a) {
+    d[a] = c.d[a];
+    v[a] = c.v_rel[a];
+    xi[a] = c.xi[a];
   }
+  double dist2 = 0.0;
+  for (int a = 0; a < D; ++a) dist2 += d[a] * d[a];
+  const double dist = std::sqrt(dist2);
+  const double ri = c.r_i, rj = c.r_j, r_sum = ri + rj, m_den = c.m_den;
+  // one division for 1/d, R* = R_i R_j / (R_i + R_j) and m* = m_num / m_den
+  const double inv = 1.0 / (dist * r_sum * m_den);
+  const double inv_dist = r_sum * m_den * inv;
+  for (int a = 0; a < D; ++a) n[a] = d[a] * inv_dist;
+  const double delta = r_sum - dist;
+  const double r_eff = ri * rj * (dist * m_den) * inv;
+  const double m_eff = c.m_num * (dist * r_sum) * inv;
+
+  const double e2 = pp.e2, g8 = pp.g8, c_n = pp.c_n, c_t = pp.c_t, mu = pp.friction;
+  const double a_c = std::sqrt(r_eff * delta);  // contact radius [m]
+  const double s_n = e2 * a_c, s_t = g8 * a_c;
+  const double sqrt_am = std::sqrt(a_c * m_eff);
+  const double gamma_n = c_n * sqrt_am, gamma_t = c_t * sqrt_am;
+
+  // normal
+  double delta_dot = 0.0;
+  for (int a = 0; a < D; ++a) delta_dot += v[a] * n[a];
+  const double f_elastic = (2.0 / 3.0) * s_n * delta;
+  const double f_n_raw = f_elastic + gamma_n * delta_dot;
+  const double f_n = std::max(f_n_raw, 0.0);
+  const double f_nd = f_n - f_elastic;
+  const double nd_old = c.normal_damping;
+  double damping = 0.5 * (nd_old + f_nd) * delta_dot * dt;
+
+  // tangential velocity of the contact points: v_rel + w_lever x n, less its normal part
+  double v_c[D];
+  if constexpr (D == 3) {
+    const double w0 = c.w_lever[0], w1 = c.w_lever[1], w2 = c.w_lever[2];
+    v_c[0] = v[0] + (w1 * n[2] - w2 * n[1]);
+    v_c[1] = v[1] + (w2 * n[0] - w0 * n[2]);
+    v_c[2] = v[2] + (w0 * n[1] - w1 * n[0]);
+  } else {
+    const double w = c.w_lever[0];
+    v_c[0] = v[0] + -w * n[1];
+    v_c[1] = v[1] + w * n[0];
+  }
+  double vcn = 0.0;
+  for (int a = 0; a < D; ++a) vcn += v_c[a] * n[a];
+  double v_t[D];
+  for (int a = 0; a < D; ++a) v_t[a] = v_c[a] - vcn * n[a];
+
+  // the spring: previous force and energy, rotation into the tangent plane, stretch
+  const double st_old = c.stiffness;
+  double xi_len2_old = 0.0, xin = 0.0, td_old_v = 0.0;
+  for (int a = 0; a < D; ++a) {
+    xi_len2_old += xi[a] * xi[a];
+    xin += xi[a] * n[a];
+    td_old_v += c.tangential_damping[a] * v_t[a];
+  }
+  double spring_old_v = 0.0;  // f_s,old . v_t with f_s,old = -s_t,old xi_old
+  for (int a = 0; a < D; ++a) spring_old_v += (-st_old * xi[a]) * v_t[a];
+  const double spring_energy_old = 0.5 * st_old * xi_len2_old;
+  // release_contact's booking, should the pair be apart
+  c.release_damping = 0.5 * nd_old * delta_dot * dt - 0.5 * td_old_v * dt;
+  c.release_stiffness = -0.5 * spring_old_v * dt + spring_energy_old;
+  for (int a = 0; a < D; ++a) xi[a] -= xin * n[a];
+  double len2 = 0.0;
+  for (int a = 0; a < D; ++a) len2 += xi[a] * xi[a];
+  // (len2 = 0: the projected spring is zero and stays zero; no branch in the loop)
+  const double rot = std::sqrt(xi_len2_old / std::max(len2, kTiny));
+  for (int a = 0; a < D; ++a) xi[a] = xi[a] * rot + v_t[a] * dt;
+
+  // Coulomb: gross slip cuts the spring back; in stick spring + dashpot is capped
+  const double f_max = mu * f_n, f_max2 = f_max * f_max;
+  double fs[D], ft[D];
+  double fs2 = 0.0, ft2 = 0.0;
+  for (int a = 0; a < D; ++a) {
+    fs[a] = -s_t * xi[a];
+    fs2 += fs[a] * fs[a];
+  }
+  for (int a = 0; a < D; ++a) {
+    ft[a] = fs[a] - gamma_t * v_t[a];
+    ft2 += ft[a] * ft[a];
+  }
+  // gross slip as a 0/1 factor: the selections below are arithmetic, exact for finite
+  // values (1 x + 0 y = x), and the loop has no branch
+  const double slide = fs2 > f_max2 ? 1.0 : 0.0, stick = 1.0 - slide;
+  const double len2_cut = slide * fs2 + stick * ft2;
+  // f_max / |f| < 1 exactly when the force is cut back (no branch in the loop)
+  const double scale = std::min(1.0, f_max / std::sqrt(std::max(len2_cut, kTiny)));
+  const double s_xi = slide * scale + stick, s_ft = slide + stick * scale;
+  double xi_len2 = 0.0, td_v = 0.0, sp_v = 0.0;
+  for (int a = 0; a < D; ++a) {
+    xi[a] *= s_xi;
+    fs[a] *= s_xi;
+    ft[a] = slide * fs[a] + stick * (ft[a] * s_ft);
+    xi_len2 += xi[a] * xi[a];
+  }
+  double f_td[D];
+  for (int a = 0; a < D; ++a) {
+    f_td[a] = ft[a] - fs[a];
+    td_v += f_td[a] * v_t[a];
+    sp_v += fs[a] * v_t[a];
+  }
+  const double spring_energy = 0.5 * s_t * xi_len2;
+  damping -= 0.5 * (td_old_v + td_v) * dt;
+  const double spring_excess =
+      -0.5 * (spring_old_v + sp_v) * dt - (spring_energy - spring_energy_old);
+
+  // results and the new history
+  for (int a = 0; a < D; ++a) {
+    c.xi[a] = xi[a];
+    c.tangential_damping[a] = f_td[a];
+    c.force[a] = ft[a] - f_n * n[a];
+  }
+  if constexpr (D == 3) {
+    c.lever[0] = n[1] * ft[2] - n[2] * ft[1];
+    c.lever[1] = n[2] * ft[0] - n[0] * ft[2];
+    c.lever[2] = n[0] * ft[1] - n[1] * ft[0];
+  } else {
+    c.lever[0] = n[0] * ft[1] - n[1] * ft[0];
+  }
+  c.stiffness = s_t;
+  c.normal_damping = f_nd;
+  c.delta = delta;
+  c.conductance = pp.conductance_factor * a_c;
+  c.elastic = 0.4 * f_elastic * delta + spring_energy;
+  c.slip_heat = slide * spring_excess;
+  c.stiffness_work = stick * spring_excess;
+  c.damping_work = damping;
 }
 
 }  // namespace tdem

@@ -13,18 +13,18 @@ enum class MassModel2D {
 
 template <int D>
 struct SimParams {
-  double dt = 1e-7;          ///< mechanical time step [s]
-  Vec<D> gravity{};          ///< [m/s^2]
-  double skin = 0.0;         ///< neighbour skin [m]; 0 = automatic (0.25 R_mean)
+  double dt = 1e-7;   ///< mechanical time step [s]
+  Vec<D> gravity{};   ///< [m/s^2]
+  double skin = 0.0;  ///< neighbour skin [m]; 0 = automatic (0.25 R_mean)
   MassModel2D mass_model = MassModel2D::sphere;
-  double thickness = 0.0;    ///< disk thickness for MassModel2D::cylinder [m]
+  double thickness = 0.0;  ///< disk thickness for MassModel2D::cylinder [m]
   ContactOptions contact;
   bool frictional_heat = true;  ///< slip (and rolling) dissipation becomes heat
   bool damping_heat = false;    ///< viscous damping dissipation becomes heat
   bool thermal = true;          ///< integrate temperatures
   bool thermal_expansion = false;
   double reference_temperature = 300.0;  ///< T_ref of the reference radii [K]
-  int thermal_interval = 1;     ///< temperatures are updated every N mechanical steps
+  int thermal_interval = 1;              ///< temperatures are updated every N mechanical steps
   /// when the thermal step exceeds the explicit limit, split it into stable sub-steps on
   /// the current contact network (otherwise the update is refused: NumericalError)
   bool thermal_substep = false;
@@ -33,6 +33,9 @@ struct SimParams {
   /// but one thread for small systems. 1 = the serial reference path. Results of different
   /// thread counts agree to round-off; a given count is reproducible run to run.
   int threads = 0;
+  /// Contacts through the scalar loop over evaluate_contact even without rolling resistance:
+  /// the reference the vectorised pair kernel is tested against (slower; tests only).
+  bool reference_pair_kernel = false;
 };
 
 }  // namespace tdem

@@ -89,18 +89,9 @@ template <int D>
 void Simulation<D>::step() {
   auto& p = particles;
   const double dt = params.dt;
-  const std::size_t n = p.size();
 
-  const int nt = thread_count();
-  const long ln = static_cast<long>(n);
-  // First half-kick and drift.
-#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
-  for (long i = 0; i < ln; ++i) {
-    if (p.fixed_motion(i)) continue;
-    p.v[i] += (0.5 * dt / p.mass[i]) * p.f[i];
-    p.w[i] += (0.5 * dt / p.inertia[i]) * p.torque[i];
-    p.x[i] += dt * p.v[i];
-  }
+  // First half-kick and drift, and the pair kernel's records (one pass).
+  pack_records(dt);
   for (std::size_t k = 0; k < walls.size(); ++k) {
     Wall<D>& w = walls[k];
     m_wall_force_old[k] = w.force;
@@ -112,15 +103,8 @@ void Simulation<D>::step() {
   }
 
   if (m_list.needs_rebuild(p.x, p.radius)) m_list.build(p.x, p.radius);
-  compute_forces(dt);
+  compute_forces(dt, true);  // with the second half-kick of the particles
 
-  // Second half-kick.
-#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
-  for (long i = 0; i < ln; ++i) {
-    if (p.fixed_motion(i)) continue;
-    p.v[i] += (0.5 * dt / p.mass[i]) * p.f[i];
-    p.w[i] += (0.5 * dt / p.inertia[i]) * p.torque[i];
-  }
   for (std::size_t k = 0; k < walls.size(); ++k) {
     Wall<D>& w = walls[k];
     if (w.mass > 0.0) {
@@ -182,18 +166,25 @@ void Simulation<D>::build_wall_candidates() {
 }
 
 template <int D>
-void Simulation<D>::compute_forces(double dt_history) {
+void Simulation<D>::compute_forces(double dt_history, bool kick) {
   auto& p = particles;
   const std::size_t n = p.size();
   const int nt = thread_count();
   m_stats = ContactStats{};
   m_elastic = 0.0;
-  m_hot.resize(n);
   m_acc.resize(nt);
+  if (m_acc_dirty)
+    for (auto& a : m_acc) a.assign(a.size(), Acc{});
+  m_acc_dirty = true;
   m_tally.assign(nt, Tally{});
-  // row split: equal pair counts per thread (deterministic for a given thread count)
+  // row split: equal pair counts per thread (deterministic for a given thread count), and
+  // the row of each list slot
   if (m_split_builds != m_list.builds() || m_row_split.size() != static_cast<std::size_t>(nt) + 1) {
     const auto& offsets = m_list.offsets();
+    m_pair_row.resize(m_list.pairs());
+    for (std::size_t i = 0; i < n; ++i)
+      std::fill(m_pair_row.begin() + offsets[i], m_pair_row.begin() + offsets[i + 1],
+                static_cast<std::uint32_t>(i));
     m_row_split.assign(nt + 1, 0);
     m_row_split[nt] = static_cast<std::uint32_t>(n);
     if (n > 0) {
@@ -212,7 +203,9 @@ void Simulation<D>::compute_forces(double dt_history) {
   if (dt_history == 0.0 || !wall_candidates_valid()) build_wall_candidates();
   pair_kernel(dt_history);
   wall_kernel(dt_history);
-  reduce_accumulators(nt);
+  reduce_accumulators(nt, kick ? 0.5 * dt_history : 0.0);
+  m_acc_dirty = false;
+  m_records_current = false;  // until the next pack_records
 }
 
 template <int D>
@@ -300,20 +293,32 @@ void Simulation<D>::wall_kernel(double dt) {
 }
 
 template <int D>
-void Simulation<D>::reduce_accumulators(int nt) {
+void Simulation<D>::reduce_accumulators(int nt, double kick_dt) {
   auto& p = particles;
   const long n = static_cast<long>(p.size());
   const Vec<D> g = params.gravity;
-#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
+  const std::uint8_t* flags = p.flags.data();
+  double limit = std::numeric_limits<double>::infinity();
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(min : limit)
   for (long i = 0; i < n; ++i) {
     Acc s = m_acc[0][i];
-    for (int t = 1; t < nt; ++t) s.add(m_acc[t][i]);
+    m_acc[0][i] = Acc{};
+    for (int t = 1; t < nt; ++t) {
+      s.add(m_acc[t][i]);
+      m_acc[t][i] = Acc{};
+    }
     p.f[i] = p.mass[i] * g + s.f;
     p.torque[i] = s.torque;
     p.heat_rate[i] = s.heat_rate;
     m_conductance_sum[i] = s.conductance_sum;
     p.heat_pending[i] += s.heat_pending;
+    if (s.conductance_sum > 0.0) limit = std::min(limit, p.heat_capacity[i] / s.conductance_sum);
+    if (kick_dt > 0.0 && !(flags[i] & kFixedMotion)) {  // the step's second half-kick
+      p.v[i] += (kick_dt / p.mass[i]) * p.f[i];
+      p.w[i] += (kick_dt / p.inertia[i]) * p.torque[i];
+    }
   }
+  m_thermal_limit = limit;
   double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
   for (const Tally& tl : m_tally) {
     elastic += tl.elastic;
@@ -338,7 +343,7 @@ template <int D>
 void Simulation<D>::update_temperatures(double dt_thermal) {
   auto& p = particles;
   const std::size_t n = p.size();
-  const double limit = thermal_step_limit();
+  const double limit = m_thermal_limit;  // thermal_step_limit() of this evaluation
   int substeps = 1;
   if (dt_thermal > limit) {
     if (!params.thermal_substep)

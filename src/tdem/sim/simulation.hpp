@@ -117,11 +117,17 @@ class Simulation {
   }
 
  private:
-  void compute_forces(double dt_history);
+  /// kick: the second half-kick of the step follows in the reduction pass.
+  void compute_forces(double dt_history, bool kick = false);
   void pair_kernel(double dt_history);  // simulation_pairs.cpp
-  /// No rolling resistance: the chunked, vectorised contact law (single_material < 0:
-  /// several materials, constants per pair).
-  void pair_kernel_chunked(double dt_history, bool any_fixed, int single_material);
+  /// The pair kernel's records of every particle (m_hot), any_fixed and single_material;
+  /// with dt > 0 the step's first half-kick and drift in the same pass.
+  void pack_records(double dt);
+  /// No rolling resistance: the vectorised contact law over chunks of list slots, reading and
+  /// writing the history columns in place (kPerPair: several materials, constants per pair;
+  /// kAnyFixed: some particles are held; single_material: the one material otherwise).
+  template <bool kPerPair, bool kAnyFixed>
+  void pair_kernel_chunked(double dt_history, int single_material);
   /// Any case: the fused scalar loop over evaluate_contact (single_material < 0: several).
   void pair_kernel_reference(double dt_history, bool any_fixed, int single_material);
   void wall_kernel(double dt_history);
@@ -130,19 +136,12 @@ class Simulation {
   /// neighbour-list rebuild (clearance < R + skin), plus any with open wall history.
   void build_wall_candidates();
   bool wall_candidates_valid() const;
-  void reduce_accumulators(int nt);
+  /// Sums the threads' accumulators into the particles (and zeroes them for the next
+  /// evaluation); kick_dt > 0: the step's second half-kick by kick_dt [s] in the same pass.
+  void reduce_accumulators(int nt, double kick_dt);
   void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
 
-  /// What the pair kernel reads of a particle, packed into one record (one or two cache
-  /// lines instead of one line from each of six separate arrays).
-  struct Hot {
-    Vec<D> x;
-    double r;
-    Vec<D> v;
-    double temperature;
-    Spin<D> w;
-    double mass;
-  };
+  using Hot = PairParticle<D>;
   /// The kinematics of pair (i, j) from their records, with unit normal n = d / |d|,
   /// d = x_j - x_i [m]: what release_contact needs of a pair that has just come apart.
   static ContactInput<D> pair_kinematics(const Hot& hi, const Hot& hj, const Vec<D>& n) {
@@ -179,17 +178,21 @@ class Simulation {
 
   NeighborList<D> m_list;
   std::vector<Hot> m_hot;
+  bool m_records_current = false;  // m_hot follows the particles (set by pack_records)
+  bool m_acc_dirty = false;        // the accumulators may hold sums (an interrupted evaluation)
+  double m_thermal_limit = 0.0;    // thermal_step_limit() of the last evaluation [s]
   std::vector<std::vector<Acc>> m_acc;        // per thread, per particle
   std::vector<Tally> m_tally;                 // per thread
-  std::vector<PairChunk<D>> m_chunks;         // per thread: the vectorised kernel's buffers
+  std::vector<PairBlock<D>> m_blocks;         // per thread: the vectorised kernel's results
+  std::vector<std::uint32_t> m_pair_row;      // row (particle i) of each list slot
   std::vector<PairChunkParams> m_pair_table;  // per material pair (a * n + b)
   std::vector<std::uint32_t> m_row_split;     // rows of thread t: [split[t], split[t+1])
   long m_split_builds = -1;
   std::vector<std::vector<std::uint32_t>> m_wall_candidates;  // per wall, ascending
   std::vector<Vec<D>> m_wall_point_build;  // wall points when the candidates were built
   long m_wall_builds = -1;                 // list builds when the candidates were built
-  bool m_any_fixed_motion = false;
-  int m_single_material = -1;  // the one material of all particles, or -1
+  bool m_any_fixed_motion = false;         // some particle is held (set by pack_records)
+  int m_single_material = -1;              // the one material of all particles, or -1
   std::vector<std::vector<ContactHistory<D>>> m_wall_history;  // per wall, per particle
   std::vector<std::vector<double>> m_wall_conductance;         // per wall, per particle [W/K]
   std::vector<std::vector<double>> m_wall_flux;                // per wall, per particle inflow [W]

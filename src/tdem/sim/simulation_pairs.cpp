@@ -1,12 +1,16 @@
 // Simulation<D>::pair_kernel: the particle-particle contacts of one force evaluation.
 //
-// Three short passes per chunk of up to kPairChunk touching pairs, all in the L1 cache:
-// gather (walk the CSR half list, test the overlap, copy the pair's inputs and history into
-// the chunk's arrays), evaluate (pair_chunk.hpp: the contact law, vectorised over the chunk),
-// scatter (forces, torques, heat, conductances into the thread's accumulators, history back
-// into the list). Contacts that open are released in the gather pass. Rolling resistance
-// takes the fused scalar loop over evaluate_contact (pair_kernel_reference), the reference
-// the vectorised path is tested against (tests/unit/test_pair_kernel.cpp).
+// The half list is walked in chunks of kPairChunk consecutive slots, two passes per chunk,
+// both in the L1 cache. The first is one vector loop (pair_chunk.hpp's evaluate_pair_lane
+// over the lanes): it reads the two particles' records by index, the slot's history columns
+// in place, evaluates the law for every slot, touching or not, and keeps the results of the
+// touching ones: the new history and conductance go straight back to the list's columns (a
+// pair that is apart gets empty history, and what releasing its contact books is summed),
+// forces, torques and heat go to the chunk's PairBlock. The second pass adds the block to the
+// thread's accumulators: row i's sums stay in registers while the row lasts, partner j's are
+// added one by one. Rolling resistance takes the fused scalar loop over evaluate_contact
+// (pair_kernel_reference), the reference the vectorised path is tested against
+// (tests/unit/test_pair_kernel.cpp).
 #include <omp.h>
 
 #include <algorithm>
@@ -20,32 +24,240 @@ namespace tdem {
 
 namespace {
 
+/// The list's arrays that the vector loop reads and writes, for one force evaluation.
 template <int D>
-inline Spin<D> spin_of(const double (&s)[kSpinComponents<D>][kPairChunk], int l) {
-  if constexpr (D == 3)
-    return Vec3{{s[0][l], s[1][l], s[2][l]}};
-  else
-    return s[0][l];
+struct PairSlots {
+  const std::uint32_t* row;         // particle i of each slot
+  const std::uint32_t* partner;     // particle j of each slot
+  const PairParticle<D>* particle;  // the packed records
+  const std::uint8_t* flags;        // ParticleFlag bits
+  const int* material;              // material ids
+  const PairChunkParams* table;     // per material pair (a * n_mat + b)
+  int n_mat;
+  double* xi[D];  // history columns
+  double* td[D];
+  double* st;
+  double* nd;
+  double* conductance;  // per slot [W/K]
+};
+
+/// The first pass over slots [k0, k0 + count): what the law needs of the two particles of
+/// each slot, from their records into the block's input columns (scalar: a gather costs no
+/// less than its loads here, and the law's vector loop then reads only columns).
+template <int D, bool kPerPair, bool kAnyFixed>
+void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBlock<D>& blk) {
+  constexpr int S = kSpinComponents<D>;
+  const std::uint32_t* pair_row = slots.row;
+  const std::uint32_t* partners = slots.partner;
+  const PairParticle<D>* hot = slots.particle;
+  const std::uint8_t* flags = slots.flags;
+  const int* material = slots.material;
+  const PairChunkParams* table = slots.table;
+  const int n_mat = slots.n_mat;
+  // the next chunk's history columns, one cache line per column and 8 slots
+  for (int l = 0; l < count; l += 8) {
+    const std::size_t ahead = std::size_t{k0} + kPairChunk + l;
+    for (int a = 0; a < D; ++a) {
+      __builtin_prefetch(slots.xi[a] + ahead, 1);
+      __builtin_prefetch(slots.td[a] + ahead, 1);
+    }
+    __builtin_prefetch(slots.st + ahead, 1);
+    __builtin_prefetch(slots.nd + ahead, 1);
+    __builtin_prefetch(slots.conductance + ahead, 1);
+  }
+  for (int l = 0; l < count; ++l) {
+    const std::uint32_t k = k0 + l;
+    const std::uint32_t i = pair_row[k], j = partners[k];
+    const PairParticle<D>& hi = hot[i];
+    const PairParticle<D>& hj = hot[j];
+    double dist2 = 0.0;
+    for (int a = 0; a < D; ++a) {
+      const double d = hj.x[a] - hi.x[a];
+      blk.d[a][l] = d;
+      blk.v_rel[a][l] = hi.v[a] - hj.v[a];
+      dist2 += d * d;
+    }
+    const double r_sum = hi.r + hj.r;
+    blk.touching[l] = dist2 < r_sum * r_sum ? 1.0 : 0.0;
+    blk.r_i[l] = hi.r;
+    blk.r_j[l] = hj.r;
+    const Spin<D> w_lever = hi.r * hi.w + hj.r * hj.w;
+    if constexpr (D == 3) {
+      for (int s = 0; s < S; ++s) blk.w_lever[s][l] = w_lever[s];
+    } else {
+      blk.w_lever[0][l] = w_lever;
+    }
+    // m* = m_i m_j / (m_i + m_j); a held particle acts as infinitely heavy
+    const bool held_i = kAnyFixed && (flags[i] & kFixedMotion);
+    const bool held_j = kAnyFixed && (flags[j] & kFixedMotion);
+    if (held_i != held_j) {
+      blk.m_num[l] = held_i ? hj.mass : hi.mass;
+      blk.m_den[l] = 1.0;
+    } else {
+      blk.m_num[l] = hi.mass * hj.mass;
+      blk.m_den[l] = hi.mass + hj.mass;
+    }
+    blk.temperature_drop[l] = hi.temperature - hj.temperature;
+    if constexpr (kPerPair) blk.set_params(l, table[material[i] * n_mat + material[j]]);
+  }
 }
+
+/// The second pass: the contact law on every slot of the block, vectorised (see the file
+/// comment). The arrays are copied into locals first: loads through a shared frame inside
+/// the loop would keep GCC from vectorising it.
+template <int D, bool kPerPair>
+void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
+                    const PairChunkParams& uniform, double fh, double dh, double dt,
+                    PairBlock<D>& blk) {
+  constexpr int S = kSpinComponents<D>;
+  double* __restrict h_xi[D];
+  double* __restrict h_td[D];
+  for (int a = 0; a < D; ++a) {
+    h_xi[a] = slots.xi[a] + k0;
+    h_td[a] = slots.td[a] + k0;
+  }
+  double* __restrict h_st = slots.st + k0;
+  double* __restrict h_nd = slots.nd + k0;
+  double* __restrict conductance = slots.conductance + k0;
+  const PairChunkParams cp = uniform;
+  // (no simd reduction clause: GCC 12 then leaves the loop scalar; the scatter sums)
+#pragma omp simd
+  for (int l = 0; l < count; ++l) {
+    PairLane<D> c;
+    for (int a = 0; a < D; ++a) {
+      c.d[a] = blk.d[a][l];
+      c.v_rel[a] = blk.v_rel[a][l];
+      c.xi[a] = h_xi[a][l];
+      c.tangential_damping[a] = h_td[a][l];
+    }
+    for (int s = 0; s < S; ++s) c.w_lever[s] = blk.w_lever[s][l];
+    const double r_i = blk.r_i[l], r_j = blk.r_j[l];
+    const bool touch = blk.touching[l] != 0.0;
+    c.r_i = r_i;
+    c.r_j = r_j;
+    c.m_num = blk.m_num[l];
+    c.m_den = blk.m_den[l];
+    c.stiffness = h_st[l];
+    c.normal_damping = h_nd[l];
+    PairChunkParams q = cp;
+    if constexpr (kPerPair) q = blk.params(l);
+    evaluate_pair_lane<D>(c, q, dt);
+    const double share_i = q.heat_share_i;
+    const double r_min = r_i < r_j ? r_i : r_j;
+
+    // a pair that is apart: empty history, nothing on the particles but the heat that
+    // releasing its contact books (zero when it had no history)
+    for (int a = 0; a < D; ++a) {
+      h_xi[a][l] = touch ? c.xi[a] : 0.0;
+      h_td[a][l] = touch ? c.tangential_damping[a] : 0.0;
+      blk.force[a][l] = touch ? c.force[a] : 0.0;
+    }
+    h_st[l] = touch ? c.stiffness : 0.0;
+    h_nd[l] = touch ? c.normal_damping : 0.0;
+    for (int s = 0; s < S; ++s) {
+      blk.torque_i[s][l] = touch ? r_i * c.lever[s] : 0.0;
+      blk.torque_j[s][l] = touch ? r_j * c.lever[s] : 0.0;
+    }
+    const double g = touch ? c.conductance : 0.0;
+    conductance[l] = g;
+    blk.conductance[l] = g;
+    blk.heat_flow[l] = g * blk.temperature_drop[l];
+    const double slip = touch ? c.slip_heat : 0.0;
+    const double damp = touch ? c.damping_work : c.release_damping;
+    const double heat = fh * slip + dh * damp;
+    blk.heat_i[l] = share_i * heat;
+    blk.heat_j[l] = (1.0 - share_i) * heat;
+    blk.elastic[l] = touch ? c.elastic : 0.0;
+    blk.friction[l] = slip;
+    blk.damping[l] = damp;
+    blk.stiffness[l] = touch ? c.stiffness_work : c.release_stiffness;
+    blk.overlap_ratio[l] = touch ? c.delta / r_min : 0.0;
+  }
+}
+
+/// A thread's sums over the blocks it has scattered.
+struct BlockSums {
+  double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;  // [J]
+  double touching = 0.0;                                                 // touching pairs
+  double overlap_ratio = 0.0;  // the largest delta / min(R_i, R_j)
+};
+
+/// The third pass: the block's results into the thread's accumulators. Row i's sums stay in
+/// `ai` while the row lasts (`row`: its particle), partner j's are added one by one.
+template <int D, class Acc>
+void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
+                   const PairBlock<D>& block, Acc* accumulators, Acc& row_sums, std::uint32_t& row,
+                   BlockSums& sums) {
+  // restrict: the accumulators' stores do not alias the block, so loads need not wait
+  const PairBlock<D>& __restrict blk = block;
+  Acc* __restrict acc = accumulators;
+  const std::uint32_t* __restrict pair_row = slots.row;
+  const std::uint32_t* __restrict partners = slots.partner;
+  Acc ai = row_sums;
+  BlockSums t = sums;
+  for (int l = 0; l < count; ++l) {
+    const std::uint32_t i = pair_row[k0 + l], j = partners[k0 + l];
+    if (i != row) {
+      acc[row].add(ai);
+      ai = Acc{};
+      row = i;
+    }
+    Acc& aj = acc[j];
+    for (int a = 0; a < D; ++a) {
+      ai.f[a] += blk.force[a][l];
+      aj.f[a] -= blk.force[a][l];
+    }
+    if constexpr (D == 3) {
+      for (int a = 0; a < 3; ++a) {
+        ai.torque[a] += blk.torque_i[a][l];
+        aj.torque[a] += blk.torque_j[a][l];
+      }
+    } else {
+      ai.torque += blk.torque_i[0][l];
+      aj.torque += blk.torque_j[0][l];
+    }
+    ai.heat_rate -= blk.heat_flow[l];
+    aj.heat_rate += blk.heat_flow[l];
+    ai.conductance_sum += blk.conductance[l];
+    aj.conductance_sum += blk.conductance[l];
+    ai.heat_pending += blk.heat_i[l];
+    aj.heat_pending += blk.heat_j[l];
+    t.elastic += blk.elastic[l];
+    t.friction += blk.friction[l];
+    t.damping += blk.damping[l];
+    t.stiffness += blk.stiffness[l];
+    t.touching += blk.touching[l];
+    t.overlap_ratio = std::max(t.overlap_ratio, blk.overlap_ratio[l]);
+  }
+  row_sums = ai;
+  sums = t;
+}
+
 }  // namespace
 
 template <int D>
-void Simulation<D>::pair_kernel(double dt) {
+void Simulation<D>::pack_records(double dt) {
   auto& p = particles;
   const long n = static_cast<long>(p.size());
   const std::uint8_t* flags = p.flags.data();
   const int* material = p.material.data();
+  m_hot.resize(n);
   Hot* hot = m_hot.data();
   bool any_fixed = false;
   int mat_lo = std::numeric_limits<int>::max(), mat_hi = std::numeric_limits<int>::lowest();
-  // gather what the kernel reads into the packed records
-  const int nt = static_cast<int>(m_acc.size());
+  const int nt = thread_count();
 #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(||           \
                                                                                 : any_fixed) \
     reduction(min                                                                            \
               : mat_lo) reduction(max                                                        \
                                   : mat_hi)
   for (long i = 0; i < n; ++i) {
+    const bool fixed = flags[i] & kFixedMotion;
+    if (dt > 0.0 && !fixed) {  // first half-kick and drift
+      p.v[i] += (0.5 * dt / p.mass[i]) * p.f[i];
+      p.w[i] += (0.5 * dt / p.inertia[i]) * p.torque[i];
+      p.x[i] += dt * p.v[i];
+    }
     Hot& h = hot[i];
     h.x = p.x[i];
     h.r = p.radius[i];
@@ -53,15 +265,28 @@ void Simulation<D>::pair_kernel(double dt) {
     h.temperature = p.temperature[i];
     h.w = p.w[i];
     h.mass = p.mass[i];
-    any_fixed = any_fixed || (flags[i] & kFixedMotion);
+    any_fixed = any_fixed || fixed;
     mat_lo = std::min(mat_lo, material[i]);
     mat_hi = std::max(mat_hi, material[i]);
   }
-  const bool single = n > 0 && mat_lo == mat_hi;
-  if (params.contact.rolling_resistance)
-    pair_kernel_reference(dt, any_fixed, single ? mat_lo : -1);
+  m_any_fixed_motion = any_fixed;
+  m_single_material = n > 0 && mat_lo == mat_hi ? mat_lo : -1;
+  m_records_current = true;
+}
+
+template <int D>
+void Simulation<D>::pair_kernel(double dt) {
+  if (!m_records_current) pack_records(0.0);
+  const bool any_fixed = m_any_fixed_motion;
+  const int single = m_single_material;
+  if (params.contact.rolling_resistance || params.reference_pair_kernel)
+    pair_kernel_reference(dt, any_fixed, single);
+  else if (single >= 0)
+    any_fixed ? pair_kernel_chunked<false, true>(dt, single)
+              : pair_kernel_chunked<false, false>(dt, single);
   else
-    pair_kernel_chunked(dt, any_fixed, single ? mat_lo : -1);
+    any_fixed ? pair_kernel_chunked<true, true>(dt, single)
+              : pair_kernel_chunked<true, false>(dt, single);
   for (const Tally& tl : m_tally) {
     m_stats.particle_contacts += tl.contacts;
     m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, tl.max_overlap_ratio);
@@ -69,153 +294,71 @@ void Simulation<D>::pair_kernel(double dt) {
 }
 
 template <int D>
-void Simulation<D>::pair_kernel_chunked(double dt, bool any_fixed, int single_material) {
+template <bool kPerPair, bool kAnyFixed>
+void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
   auto& p = particles;
   const long n = static_cast<long>(p.size());
   const int nt = static_cast<int>(m_acc.size());
   const std::uint32_t* offsets = m_list.offsets().data();
   const std::uint32_t* partners = m_list.partners().data();
-  ContactHistory<D>* history = m_list.history().data();
-  double* conductance = m_list.conductance().data();
-  const bool frictional_heat = params.frictional_heat, damping_heat = params.damping_heat;
-  const std::uint8_t* flags = p.flags.data();
-  const Hot* hot = m_hot.data();
-  const int* material = p.material.data();
-  const bool uniform = single_material >= 0;
+  const std::uint32_t* pair_row = m_pair_row.data();
+  const double fh = params.frictional_heat ? 1.0 : 0.0;
+  const double dh = params.damping_heat ? 1.0 : 0.0;
   const int n_mat = materials.size();
   m_pair_table.resize(static_cast<std::size_t>(n_mat) * n_mat);
   for (int a = 0; a < n_mat; ++a)
     for (int b = 0; b < n_mat; ++b)
       m_pair_table[a * n_mat + b] = PairChunkParams::of(materials.pair(a, b), params.contact);
   const PairChunkParams* table = m_pair_table.data();
-  const PairChunkParams cp = uniform ? table[single_material * (n_mat + 1)] : PairChunkParams{};
-  if (m_chunks.size() < static_cast<std::size_t>(nt)) m_chunks.resize(nt);
+  const PairChunkParams cp = kPerPair ? PairChunkParams{} : table[single_material * (n_mat + 1)];
+  PairSlots<D> slots;
+  slots.row = pair_row;
+  slots.partner = partners;
+  slots.particle = m_hot.data();
+  slots.flags = p.flags.data();
+  slots.material = p.material.data();
+  slots.table = table;
+  slots.n_mat = n_mat;
+  ContactHistoryColumns<D>& columns = m_list.history();
+  for (int a = 0; a < D; ++a) {
+    slots.xi[a] = columns.xi[a].data();
+    slots.td[a] = columns.tangential_damping[a].data();
+  }
+  slots.st = columns.stiffness.data();
+  slots.nd = columns.normal_damping.data();
+  slots.conductance = m_list.conductance().data();
+  if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
 
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     const int team = omp_get_num_threads();
     for (int part = omp_get_thread_num(); part < nt; part += team) {
       auto& acc_vec = m_acc[part];
-      acc_vec.assign(static_cast<std::size_t>(n), Acc{});
+      // zero: reduce_accumulators leaves them so
+      if (acc_vec.size() != static_cast<std::size_t>(n)) acc_vec.assign(n, Acc{});
       Acc* acc = acc_vec.data();
-      PairChunk<D>& c = m_chunks[part];
-      Tally tl{};
-      int count = 0;
+      PairBlock<D>& blk = m_blocks[part];
+      const std::uint32_t k_begin = offsets[m_row_split[part]];
+      const std::uint32_t k_end = offsets[m_row_split[part + 1]];
+      BlockSums sums;
+      Acc ai{};  // row i's sums while the row lasts
+      std::uint32_t row = k_begin < k_end ? pair_row[k_begin] : 0;
 
-      // evaluate the gathered pairs, then add their results to the particles
-      auto flush = [&] {
-        if (uniform)
-          evaluate_pair_chunk<D, false>(c, count, cp, dt);
-        else
-          evaluate_pair_chunk<D, true>(c, count, cp, dt);
-        for (int l = 0; l < count; ++l) {
-          const double share_i = uniform ? cp.heat_share_i : c.heat_share_i[l];
-          const double share_j = 1.0 - share_i;
-          const std::uint32_t i = c.i[l], j = c.j[l], k = c.k[l];
-          ContactHistory<D>& h = history[k];
-          Vec<D> f;
-          for (int a = 0; a < D; ++a) {
-            h.xi[a] = c.xi[a][l];
-            h.tangential_damping[a] = c.tangential_damping[a][l];
-            f[a] = c.force[a][l];
-          }
-          h.stiffness = c.stiffness[l];
-          h.normal_damping = c.normal_damping[l];
-          const Spin<D> lever = spin_of<D>(c.lever, l);
-          const double g = c.conductance[l];
-          conductance[k] = g;
-          const double q = g * (hot[i].temperature - hot[j].temperature);  // i -> j [W]
-          const double friction = c.slip_heat[l], damping = c.damping_work[l];
-          const double heat = (frictional_heat ? friction : 0.0) + (damping_heat ? damping : 0.0);
-          Acc& ai = acc[i];
-          Acc& aj = acc[j];
-          ai.f += f;
-          aj.f -= f;
-          ai.torque += c.r_i[l] * lever;
-          aj.torque += c.r_j[l] * lever;
-          ai.heat_rate -= q;
-          aj.heat_rate += q;
-          ai.conductance_sum += g;
-          aj.conductance_sum += g;
-          ai.heat_pending += share_i * heat;
-          aj.heat_pending += share_j * heat;
-          tl.elastic += c.elastic[l];
-          tl.friction += friction;
-          tl.damping += damping;
-          tl.stiffness += c.stiffness_work[l];
-          // max of delta / R_min without a division per contact
-          const double delta = c.delta[l], r_min = std::min(c.r_i[l], c.r_j[l]);
-          if (delta > tl.max_overlap_ratio * r_min)
-            tl.max_overlap_ratio = std::max(tl.max_overlap_ratio, delta / r_min);
-        }
-        tl.contacts += count;
-        count = 0;
-      };
-
-      for (std::uint32_t i = m_row_split[part]; i < m_row_split[part + 1]; ++i) {
-        const Hot& hi = hot[i];
-        const bool fixed_i = any_fixed && (flags[i] & kFixedMotion);
-        const PairChunkParams* row_table = table + (uniform ? 0 : material[i] * n_mat);
-        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-          const std::uint32_t j = partners[k];
-          const Hot& hj = hot[j];
-          const Vec<D> d = hj.x - hi.x;
-          const double dist2 = norm2(d);
-          const double r_sum = hi.r + hj.r;
-          if (dist2 >= r_sum * r_sum) {
-            if (history[k].active()) {
-              const ContactInput<D> in = pair_kinematics(hi, hj, d / std::sqrt(dist2));
-              double damping = 0.0, stiffness = 0.0;
-              release_contact(in, history[k], dt, damping, stiffness);
-              const double share_i =
-                  uniform ? cp.heat_share_i : row_table[material[j]].heat_share_i;
-              const double share_j = 1.0 - share_i;
-              const double heat = damping_heat ? damping : 0.0;
-              acc[i].heat_pending += share_i * heat;
-              acc[j].heat_pending += share_j * heat;
-              tl.damping += damping;
-              tl.stiffness += stiffness;
-            }
-            conductance[k] = 0.0;
-            continue;
-          }
-          const int l = count;
-          for (int a = 0; a < D; ++a) {
-            c.d[a][l] = d[a];
-            c.v_rel[a][l] = hi.v[a] - hj.v[a];
-          }
-          c.r_i[l] = hi.r;
-          c.r_j[l] = hj.r;
-          const Spin<D> w_lever = hi.r * hi.w + hj.r * hj.w;
-          if constexpr (D == 3) {
-            for (int a = 0; a < 3; ++a) c.w_lever[a][l] = w_lever[a];
-          } else {
-            c.w_lever[0][l] = w_lever;
-          }
-          // m* = m_i m_j / (m_i + m_j); a held particle acts as infinitely heavy
-          const bool fixed_j = any_fixed && (flags[j] & kFixedMotion);
-          if (fixed_i == fixed_j) {
-            c.m_num[l] = hi.mass * hj.mass;
-            c.m_den[l] = hi.mass + hj.mass;
-          } else {
-            c.m_num[l] = fixed_i ? hj.mass : hi.mass;
-            c.m_den[l] = 1.0;
-          }
-          const ContactHistory<D>& h = history[k];
-          for (int a = 0; a < D; ++a) {
-            c.xi[a][l] = h.xi[a];
-            c.tangential_damping[a][l] = h.tangential_damping[a];
-          }
-          c.stiffness[l] = h.stiffness;
-          c.normal_damping[l] = h.normal_damping;
-          if (!uniform) c.set_params(l, row_table[material[j]]);
-          c.i[l] = i;
-          c.j[l] = j;
-          c.k[l] = k;
-          if (++count == kPairChunk) flush();
-        }
+      for (std::uint32_t k0 = k_begin; k0 < k_end; k0 += kPairChunk) {
+        const int count = static_cast<int>(std::min<std::uint32_t>(kPairChunk, k_end - k0));
+        // the law on every slot of the chunk; results kept where the pair touches
+        gather_slots<D, kPerPair, kAnyFixed>(slots, k0, count, blk);
+        evaluate_slots<D, kPerPair>(slots, k0, count, cp, fh, dh, dt, blk);
+        scatter_slots<D>(slots, k0, count, blk, acc, ai, row, sums);
       }
-      if (count > 0) flush();
+      if (k_begin < k_end) acc[row].add(ai);
+      Tally tl{};
+      tl.elastic = sums.elastic;
+      tl.friction = sums.friction;
+      tl.damping = sums.damping;
+      tl.stiffness = sums.stiffness;
+      tl.contacts = static_cast<long>(sums.touching);
+      tl.max_overlap_ratio = sums.overlap_ratio;
       m_tally[part] = tl;
     }
   }
@@ -228,7 +371,7 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
   const int nt = static_cast<int>(m_acc.size());
   const std::uint32_t* offsets = m_list.offsets().data();
   const std::uint32_t* partners = m_list.partners().data();
-  ContactHistory<D>* history = m_list.history().data();
+  ContactHistoryColumns<D>& history = m_list.history();
   double* conductance = m_list.conductance().data();
   const bool rolling = params.contact.rolling_resistance;
   const bool frictional_heat = params.frictional_heat, damping_heat = params.damping_heat;
@@ -244,7 +387,8 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
     const int team = omp_get_num_threads();
     for (int part = omp_get_thread_num(); part < nt; part += team) {
       auto& acc_vec = m_acc[part];
-      acc_vec.assign(static_cast<std::size_t>(n), Acc{});
+      // zero: reduce_accumulators leaves them so
+      if (acc_vec.size() != static_cast<std::size_t>(n)) acc_vec.assign(n, Acc{});
       Acc* acc = acc_vec.data();
       Tally tl{};
       // shares the heat of one contact between i (a) and j (b); sums the causes
@@ -267,11 +411,12 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
           const double dist2 = norm2(d);
           const double r_sum = hi.r + hj.r;
           if (dist2 >= r_sum * r_sum) {
-            if (history[k].active()) {
+            if (ContactHistory<D> h = history.get(k); h.active()) {
               const ContactInput<D> in = pair_kinematics(hi, hj, d / std::sqrt(dist2));
               const PairParams& pp = single ? pp0 : materials.pair(material[i], material[j]);
               double damping = 0.0, stiffness = 0.0;
-              release_contact(in, history[k], dt, damping, stiffness);
+              release_contact(in, h, dt, damping, stiffness);
+              history.set(k, h);
               book(ai, acc[j], pp.heat_share_i, 0.0, damping, stiffness);
             }
             conductance[k] = 0.0;
@@ -303,8 +448,10 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
                                 : p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]);
           }
           const PairParams& pp = single ? pp0 : materials.pair(material[i], material[j]);
-          const ContactOutput<D> out = evaluate_contact(
-              in, pp, single ? dc0 : DampingConstants::of(pp), opt, history[k], dt);
+          ContactHistory<D> h = history.get(k);
+          const ContactOutput<D> out =
+              evaluate_contact(in, pp, single ? dc0 : DampingConstants::of(pp), opt, h, dt);
+          history.set(k, h);
 
           Acc& aj = acc[j];
           ai.f += out.force;
