@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iterator>
+#include <numeric>
+#include <vector>
 
 namespace tdem::io {
 
@@ -26,7 +29,12 @@ std::string snapshot_csv(const Simulation<D>& sim) {
   const std::string header = snapshot_header<D>();
   out.append(header.data(), header.data() + header.size());
   auto it = std::back_inserter(out);
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  // rows in id order (the engine keeps the particles in a spatial order)
+  std::vector<std::size_t> rows(p.size());
+  std::iota(rows.begin(), rows.end(), std::size_t{0});
+  std::sort(rows.begin(), rows.end(),
+            [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  for (const std::size_t i : rows) {
     fmt::format_to(it, "{}", p.id[i]);
     for (int d = 0; d < D; ++d) fmt::format_to(it, ",{:.10g}", p.x[i][d]);
     for (int d = 0; d < D; ++d) fmt::format_to(it, ",{:.8g}", p.v[i][d]);

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "tdem/neighbor/spatial_order.hpp"
 #include "tdem/sim/time_step.hpp"
 
 namespace tdem::scenario {
@@ -125,11 +126,16 @@ void build_simulation(const Scenario& s, const TimeStepChoice& step, Simulation<
     sim.walls.push_back(w);
   }
 
+  double r_max = 0.0;
   for (const ParticleSpec& p : s.particles) {
     const std::size_t i = sim.particles.add(to_vec<D>(p.x), p.radius, p.material, p.temperature);
     sim.particles.v[i] = to_vec<D>(p.v);
     sim.particles.flags[i] = p.flags;
+    r_max = std::max(r_max, p.radius);
   }
+  // Neighbours in space close in memory (the pair loop's reads stay in the caches at any N;
+  // ids keep the input order): by cells of the neighbour grid's size.
+  sim.particles.permute(spatial_order<D>(sim.particles.x, 2.0 * r_max));
 
   SimParams<D>& prm = sim.params;
   prm.dt = step.dt;

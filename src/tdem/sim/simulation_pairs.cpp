@@ -27,6 +27,7 @@ namespace {
 /// The list's arrays that the vector loop reads and writes, for one force evaluation.
 template <int D>
 struct PairSlots {
+  const std::uint32_t* offsets;     // CSR row starts of the list
   const std::uint32_t* row;         // particle i of each slot
   const std::uint32_t* partner;     // particle j of each slot
   const PairParticle<D>* particle;  // the packed records
@@ -43,62 +44,59 @@ struct PairSlots {
 
 /// The first pass over slots [k0, k0 + count): what the law needs of the two particles of
 /// each slot, from their records into the block's input columns (scalar: a gather costs no
-/// less than its loads here, and the law's vector loop then reads only columns).
+/// less than its loads here, and the law's vector loop then reads only columns). Walks the
+/// rows the slots belong to, so that particle i is read once per row.
 template <int D, bool kPerPair, bool kAnyFixed>
-void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBlock<D>& blk) {
+void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBlock<D>& block) {
   constexpr int S = kSpinComponents<D>;
-  const std::uint32_t* pair_row = slots.row;
-  const std::uint32_t* partners = slots.partner;
-  const PairParticle<D>* hot = slots.particle;
-  const std::uint8_t* flags = slots.flags;
-  const int* material = slots.material;
-  const PairChunkParams* table = slots.table;
+  // restrict: the block's stores do not alias the records, so loads need not wait for them
+  PairBlock<D>* __restrict blk = &block;
+  const std::uint32_t* __restrict offsets = slots.offsets;
+  const std::uint32_t* __restrict partners = slots.partner;
+  const PairParticle<D>* __restrict hot = slots.particle;
+  const std::uint8_t* __restrict flags = slots.flags;
+  const int* __restrict material = slots.material;
+  const PairChunkParams* __restrict table = slots.table;
   const int n_mat = slots.n_mat;
-  // the next chunk's history columns, one cache line per column and 8 slots
-  for (int l = 0; l < count; l += 8) {
-    const std::size_t ahead = std::size_t{k0} + kPairChunk + l;
-    for (int a = 0; a < D; ++a) {
-      __builtin_prefetch(slots.xi[a] + ahead, 1);
-      __builtin_prefetch(slots.td[a] + ahead, 1);
-    }
-    __builtin_prefetch(slots.st + ahead, 1);
-    __builtin_prefetch(slots.nd + ahead, 1);
-    __builtin_prefetch(slots.conductance + ahead, 1);
-  }
-  for (int l = 0; l < count; ++l) {
-    const std::uint32_t k = k0 + l;
-    const std::uint32_t i = pair_row[k], j = partners[k];
-    const PairParticle<D>& hi = hot[i];
-    const PairParticle<D>& hj = hot[j];
-    double dist2 = 0.0;
-    for (int a = 0; a < D; ++a) {
-      const double d = hj.x[a] - hi.x[a];
-      blk.d[a][l] = d;
-      blk.v_rel[a][l] = hi.v[a] - hj.v[a];
-      dist2 += d * d;
-    }
-    const double r_sum = hi.r + hj.r;
-    blk.touching[l] = dist2 < r_sum * r_sum ? 1.0 : 0.0;
-    blk.r_i[l] = hi.r;
-    blk.r_j[l] = hj.r;
-    const Spin<D> w_lever = hi.r * hi.w + hj.r * hj.w;
-    if constexpr (D == 3) {
-      for (int s = 0; s < S; ++s) blk.w_lever[s][l] = w_lever[s];
-    } else {
-      blk.w_lever[0][l] = w_lever;
-    }
-    // m* = m_i m_j / (m_i + m_j); a held particle acts as infinitely heavy
+  const std::uint32_t k_end = k0 + count;
+  for (std::uint32_t i = slots.row[k0], k = k0; k < k_end; ++i) {
+    const std::uint32_t row_end = std::min(offsets[i + 1], k_end);
+    const PairParticle<D> hi = hot[i];
     const bool held_i = kAnyFixed && (flags[i] & kFixedMotion);
-    const bool held_j = kAnyFixed && (flags[j] & kFixedMotion);
-    if (held_i != held_j) {
-      blk.m_num[l] = held_i ? hj.mass : hi.mass;
-      blk.m_den[l] = 1.0;
-    } else {
-      blk.m_num[l] = hi.mass * hj.mass;
-      blk.m_den[l] = hi.mass + hj.mass;
+    const PairChunkParams* row_table = table + (kPerPair ? material[i] * n_mat : 0);
+    for (; k < row_end; ++k) {
+      const int l = static_cast<int>(k - k0);
+      const std::uint32_t j = partners[k];
+      const PairParticle<D>& hj = hot[j];
+      double dist2 = 0.0;
+      for (int a = 0; a < D; ++a) {
+        const double d = hj.x[a] - hi.x[a];
+        blk->d[a][l] = d;
+        blk->v_rel[a][l] = hi.v[a] - hj.v[a];
+        dist2 += d * d;
+      }
+      const double r_sum = hi.r + hj.r;
+      blk->touching[l] = dist2 < r_sum * r_sum ? 1.0 : 0.0;
+      blk->r_i[l] = hi.r;
+      blk->r_j[l] = hj.r;
+      const Spin<D> w_lever = hi.r * hi.w + hj.r * hj.w;
+      if constexpr (D == 3) {
+        for (int s = 0; s < S; ++s) blk->w_lever[s][l] = w_lever[s];
+      } else {
+        blk->w_lever[0][l] = w_lever;
+      }
+      // m* = m_i m_j / (m_i + m_j); a held particle acts as infinitely heavy
+      const bool held_j = kAnyFixed && (flags[j] & kFixedMotion);
+      if (held_i != held_j) {
+        blk->m_num[l] = held_i ? hj.mass : hi.mass;
+        blk->m_den[l] = 1.0;
+      } else {
+        blk->m_num[l] = hi.mass * hj.mass;
+        blk->m_den[l] = hi.mass + hj.mass;
+      }
+      blk->temperature_drop[l] = hi.temperature - hj.temperature;
+      if constexpr (kPerPair) blk->set_params(l, row_table[material[j]]);
     }
-    blk.temperature_drop[l] = hi.temperature - hj.temperature;
-    if constexpr (kPerPair) blk.set_params(l, table[material[i] * n_mat + material[j]]);
   }
 }
 
@@ -195,39 +193,58 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   const std::uint32_t* __restrict partners = slots.partner;
   Acc ai = row_sums;
   BlockSums t = sums;
-  for (int l = 0; l < count; ++l) {
-    const std::uint32_t i = pair_row[k0 + l], j = partners[k0 + l];
-    if (i != row) {
+  {  // the block's sums (a vectorised reduction)
+    double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0, touching = 0.0;
+    double ratio = t.overlap_ratio;
+#pragma omp simd reduction(+ : elastic, friction, damping, stiffness, touching) \
+    reduction(max : ratio)
+    for (int l = 0; l < count; ++l) {
+      elastic += blk.elastic[l];
+      friction += blk.friction[l];
+      damping += blk.damping[l];
+      stiffness += blk.stiffness[l];
+      touching += blk.touching[l];
+      ratio = std::max(ratio, blk.overlap_ratio[l]);
+    }
+    t.elastic += elastic;
+    t.friction += friction;
+    t.damping += damping;
+    t.stiffness += stiffness;
+    t.touching += touching;
+    t.overlap_ratio = ratio;
+  }
+  const std::uint32_t* __restrict offsets = slots.offsets;
+  const std::uint32_t k_end = k0 + count;
+  for (std::uint32_t i = pair_row[k0], k = k0; k < k_end; ++i) {
+    if (i != row) {  // a new row starts
       acc[row].add(ai);
       ai = Acc{};
       row = i;
     }
-    Acc& aj = acc[j];
-    for (int a = 0; a < D; ++a) {
-      ai.f[a] += blk.force[a][l];
-      aj.f[a] -= blk.force[a][l];
-    }
-    if constexpr (D == 3) {
-      for (int a = 0; a < 3; ++a) {
-        ai.torque[a] += blk.torque_i[a][l];
-        aj.torque[a] += blk.torque_j[a][l];
+    const std::uint32_t row_end = std::min(offsets[i + 1], k_end);
+    for (; k < row_end; ++k) {
+      const int l = static_cast<int>(k - k0);
+      Acc& aj = acc[partners[k]];
+      for (int a = 0; a < D; ++a) {
+        ai.f[a] += blk.force[a][l];
+        aj.f[a] -= blk.force[a][l];
       }
-    } else {
-      ai.torque += blk.torque_i[0][l];
-      aj.torque += blk.torque_j[0][l];
+      if constexpr (D == 3) {
+        for (int a = 0; a < 3; ++a) {
+          ai.torque[a] += blk.torque_i[a][l];
+          aj.torque[a] += blk.torque_j[a][l];
+        }
+      } else {
+        ai.torque += blk.torque_i[0][l];
+        aj.torque += blk.torque_j[0][l];
+      }
+      ai.heat_rate -= blk.heat_flow[l];
+      aj.heat_rate += blk.heat_flow[l];
+      ai.conductance_sum += blk.conductance[l];
+      aj.conductance_sum += blk.conductance[l];
+      ai.heat_pending += blk.heat_i[l];
+      aj.heat_pending += blk.heat_j[l];
     }
-    ai.heat_rate -= blk.heat_flow[l];
-    aj.heat_rate += blk.heat_flow[l];
-    ai.conductance_sum += blk.conductance[l];
-    aj.conductance_sum += blk.conductance[l];
-    ai.heat_pending += blk.heat_i[l];
-    aj.heat_pending += blk.heat_j[l];
-    t.elastic += blk.elastic[l];
-    t.friction += blk.friction[l];
-    t.damping += blk.damping[l];
-    t.stiffness += blk.stiffness[l];
-    t.touching += blk.touching[l];
-    t.overlap_ratio = std::max(t.overlap_ratio, blk.overlap_ratio[l]);
   }
   row_sums = ai;
   sums = t;
@@ -312,6 +329,8 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
   const PairChunkParams* table = m_pair_table.data();
   const PairChunkParams cp = kPerPair ? PairChunkParams{} : table[single_material * (n_mat + 1)];
   PairSlots<D> slots;
+  slots.offsets = offsets;
+  slots.offsets = offsets;
   slots.row = pair_row;
   slots.partner = partners;
   slots.particle = m_hot.data();

@@ -15,22 +15,22 @@ enum ParticleFlag : std::uint8_t {
 
 template <int D>
 struct ParticleStore {
-  std::vector<std::int64_t> id;     ///< user-visible id, stable for the whole run
-  std::vector<Vec<D>> x;            ///< centre [m]
-  std::vector<Vec<D>> v;            ///< velocity [m/s]
-  std::vector<Spin<D>> w;           ///< angular velocity [rad/s]
-  std::vector<Vec<D>> f;            ///< force accumulator [N]
-  std::vector<Spin<D>> torque;      ///< torque accumulator [N m]
-  std::vector<double> radius0;      ///< reference radius R0 at T_ref [m]
-  std::vector<double> radius;       ///< current radius R [m]
-  std::vector<double> mass;         ///< m [kg] (constant under thermal expansion)
-  std::vector<double> inertia;      ///< moment of inertia I [kg m^2]
-  std::vector<double> temperature;  ///< T [K]
-  std::vector<double> heat_rate;    ///< net conductive heat inflow in the last step [W]
-  std::vector<double> heat_pending; ///< frictional/damping heat not yet deposited [J]
+  std::vector<std::int64_t> id;       ///< user-visible id, stable for the whole run
+  std::vector<Vec<D>> x;              ///< centre [m]
+  std::vector<Vec<D>> v;              ///< velocity [m/s]
+  std::vector<Spin<D>> w;             ///< angular velocity [rad/s]
+  std::vector<Vec<D>> f;              ///< force accumulator [N]
+  std::vector<Spin<D>> torque;        ///< torque accumulator [N m]
+  std::vector<double> radius0;        ///< reference radius R0 at T_ref [m]
+  std::vector<double> radius;         ///< current radius R [m]
+  std::vector<double> mass;           ///< m [kg] (constant under thermal expansion)
+  std::vector<double> inertia;        ///< moment of inertia I [kg m^2]
+  std::vector<double> temperature;    ///< T [K]
+  std::vector<double> heat_rate;      ///< net conductive heat inflow in the last step [W]
+  std::vector<double> heat_pending;   ///< frictional/damping heat not yet deposited [J]
   std::vector<double> heat_capacity;  ///< m c [J/K]
-  std::vector<int> material;        ///< material id
-  std::vector<std::uint8_t> flags;  ///< ParticleFlag bits
+  std::vector<int> material;          ///< material id
+  std::vector<std::uint8_t> flags;    ///< ParticleFlag bits
 
   std::size_t size() const { return x.size(); }
 
@@ -38,9 +38,21 @@ struct ParticleStore {
   /// store must be added here.
   template <class Archive>
   void persist(Archive& ar) {
-    ar(id, x, v, w, f, torque, radius0, radius, mass, inertia, temperature, heat_rate,
-       heat_pending, heat_capacity, material, flags);
+    ar(id, x, v, w, f, torque, radius0, radius, mass, inertia, temperature, heat_rate, heat_pending,
+       heat_capacity, material, flags);
   }
+  /// Reorders every field: place k takes particle order[k] (a permutation of 0 .. size-1).
+  /// Ids travel with their particles.
+  void permute(const std::vector<std::uint32_t>& order) {
+    auto apply = [&](auto& field) {
+      auto old = field;
+      for (std::size_t k = 0; k < order.size(); ++k) field[k] = old[order[k]];
+    };
+    apply(id), apply(x), apply(v), apply(w), apply(f), apply(torque), apply(radius0);
+    apply(radius), apply(mass), apply(inertia), apply(temperature), apply(heat_rate);
+    apply(heat_pending), apply(heat_capacity), apply(material), apply(flags);
+  }
+
   bool fixed_motion(std::size_t i) const { return flags[i] & kFixedMotion; }
   bool fixed_temperature(std::size_t i) const { return flags[i] & kFixedTemperature; }
 
