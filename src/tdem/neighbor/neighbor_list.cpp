@@ -11,11 +11,8 @@ template <int D>
 bool NeighborList<D>::needs_rebuild(const std::vector<Vec<D>>& x,
                                     const std::vector<double>& r) const {
   if (m_x_build.size() != x.size()) return true;
-  const double limit = 0.5 * m_skin;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double moved = norm(x[i] - m_x_build[i]) + std::max(0.0, r[i] - m_r_build[i]);
-    if (!(moved <= limit)) return true;  // also catches NaN
-  }
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (moved_too_far(i, x[i], r[i])) return true;
   return false;
 }
 

@@ -2,6 +2,7 @@
 // Cell grid + CSR Verlet half list with a skin. Each pair (i, j), i < j, whose surfaces are
 // closer than the skin is listed once in row i. Per-pair contact history lives beside the
 // list and is carried to the new list at every rebuild by partner index.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,15 @@ class NeighborList {
 
   /// True when the list may have missed a contact (displacement + growth > skin/2).
   bool needs_rebuild(const std::vector<Vec<D>>& x, const std::vector<double>& r) const;
+
+  /// True when particle i, now at x [m] with radius r [m], may have left the list's reach
+  /// (needs_rebuild for one particle; list built for at least i + 1 particles).
+  bool moved_too_far(std::size_t i, const Vec<D>& x, double r) const {
+    const double moved = norm(x - m_x_build[i]) + std::max(0.0, r - m_r_build[i]);
+    return !(moved <= 0.5 * m_skin);  // also catches NaN
+  }
+  /// Particles of the last build.
+  std::size_t built_for() const { return m_x_build.size(); }
 
   std::size_t rows() const { return m_offsets.empty() ? 0 : m_offsets.size() - 1; }
   std::size_t pairs() const { return m_partners.size(); }

@@ -102,8 +102,8 @@ void Simulation<D>::step() {
     w.point += dt * w.velocity;
   }
 
-  if (m_list.needs_rebuild(p.x, p.radius)) m_list.build(p.x, p.radius);
-  compute_forces(dt, true);  // with the second half-kick of the particles
+  if (m_list_outdated) m_list.build(p.x, p.radius);  // (the test ran in pack_records)
+  compute_forces(dt, true);                          // with the second half-kick of the particles
 
   for (std::size_t k = 0; k < walls.size(); ++k) {
     Wall<D>& w = walls[k];
@@ -211,10 +211,19 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
 template <int D>
 void Simulation<D>::wall_kernel(double dt) {
   auto& p = particles;
-  Acc* acc = m_acc[0].data();
-  Tally& tl = m_tally[0];
   const bool frictional_heat = params.frictional_heat, damping_heat = params.damping_heat;
-  for (std::size_t k = 0; k < walls.size(); ++k) {
+  const int nt = static_cast<int>(m_acc.size());
+  const long n_walls = static_cast<long>(walls.size());
+  long wall_contacts = 0;
+  double max_ratio = 0.0;
+  // one thread per wall (wall k on thread k mod nt: deterministic), into that thread's
+  // accumulators and tally
+#pragma omp parallel for num_threads(nt) if (nt > 1 && n_walls > 1) schedule(static, 1) \
+    reduction(+ : wall_contacts) reduction(max : max_ratio)
+  for (long k = 0; k < n_walls; ++k) {
+    const int t = nt > 1 && n_walls > 1 ? omp_get_thread_num() : 0;
+    Acc* acc = m_acc[t].data();
+    Tally& tl = m_tally[t];
     Wall<D>& w = walls[k];
     w.force = Vec<D>{};
     w.contacts = 0;
@@ -264,9 +273,9 @@ void Simulation<D>::wall_kernel(double dt) {
       a.torque += out.torque_i;
       w.force -= out.force;
       ++w.contacts;
-      ++m_stats.wall_contacts;
+      ++wall_contacts;
       tl.elastic += out.elastic_energy;
-      m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, in.delta / in.r_i);
+      max_ratio = std::max(max_ratio, in.delta / in.r_i);
 
       // Heat: conduction into the wall by its thermal condition, then the dissipation shares.
       if (w.thermal == WallThermal::fixed_temperature) {
@@ -290,6 +299,8 @@ void Simulation<D>::wall_kernel(double dt) {
     }
     w.heat += wall_heat;
   }
+  m_stats.wall_contacts += wall_contacts;
+  m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, max_ratio);
 }
 
 template <int D>
@@ -302,11 +313,8 @@ void Simulation<D>::reduce_accumulators(int nt, double kick_dt) {
 #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(min : limit)
   for (long i = 0; i < n; ++i) {
     Acc s = m_acc[0][i];
-    m_acc[0][i] = Acc{};
-    for (int t = 1; t < nt; ++t) {
-      s.add(m_acc[t][i]);
-      m_acc[t][i] = Acc{};
-    }
+    if (nt == 1) m_acc[0][i] = Acc{};  // (several threads zero their own in the kernel)
+    for (int t = 1; t < nt; ++t) s.add(m_acc[t][i]);
     p.f[i] = p.mass[i] * g + s.f;
     p.torque[i] = s.torque;
     p.heat_rate[i] = s.heat_rate;
@@ -355,28 +363,38 @@ void Simulation<D>::update_temperatures(double dt_thermal) {
     m_thermal_substeps += substeps;
   }
   const double h = dt_thermal / substeps;
+  const int nt = thread_count();
+  const long ln = static_cast<long>(n);
   for (int s = 0; s < substeps; ++s) {
     if (s > 0) conduction_rates_from_graph();
     // walls first, from the same temperatures that produced the particles' heat rates
     for (std::size_t k = 0; k < walls.size(); ++k) {
       Wall<D>& w = walls[k];
+      double heat = 0.0;
+      const double* wall_h = m_wall_conductance[k].data();
+      const double* wall_q = m_wall_flux[k].data();
       if (w.thermal == WallThermal::fixed_temperature) {
-        for (std::size_t i = 0; i < n; ++i)
-          w.heat += h * m_wall_conductance[k][i] * (p.temperature[i] - w.temperature);
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(+ : heat)
+        for (long i = 0; i < ln; ++i) heat += h * wall_h[i] * (p.temperature[i] - w.temperature);
       } else if (w.thermal == WallThermal::heat_flux) {
-        for (std::size_t i = 0; i < n; ++i) w.heat -= h * m_wall_flux[k][i];
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(+ : heat)
+        for (long i = 0; i < ln; ++i) heat -= h * wall_q[i];
       }
+      w.heat += heat;
     }
-    for (std::size_t i = 0; i < n; ++i) {
+    double to_thermostats = 0.0;
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(+ : to_thermostats)
+    for (long i = 0; i < ln; ++i) {
       const double joules = p.heat_rate[i] * h + (s == 0 ? p.heat_pending[i] : 0.0);
+      if (s == 0) p.heat_pending[i] = 0.0;
       if (p.fixed_temperature(i)) {
-        m_heat_thermostats += joules;
+        to_thermostats += joules;
         continue;
       }
       p.temperature[i] += joules / p.heat_capacity[i];
     }
+    m_heat_thermostats += to_thermostats;
   }
-  std::fill(p.heat_pending.begin(), p.heat_pending.end(), 0.0);
 }
 
 template <int D>

@@ -120,8 +120,9 @@ class Simulation {
   /// kick: the second half-kick of the step follows in the reduction pass.
   void compute_forces(double dt_history, bool kick = false);
   void pair_kernel(double dt_history);  // simulation_pairs.cpp
-  /// The pair kernel's records of every particle (m_hot), any_fixed and single_material;
-  /// with dt > 0 the step's first half-kick and drift in the same pass.
+  /// The pair kernel's records of every particle (m_hot), any_fixed, single_material and
+  /// whether the list needs a rebuild; with dt > 0 the step's first half-kick and drift in
+  /// the same pass.
   void pack_records(double dt);
   /// No rolling resistance: the vectorised contact law over chunks of list slots, reading and
   /// writing the history columns in place (kPerPair: several materials, constants per pair;
@@ -136,8 +137,9 @@ class Simulation {
   /// neighbour-list rebuild (clearance < R + skin), plus any with open wall history.
   void build_wall_candidates();
   bool wall_candidates_valid() const;
-  /// Sums the threads' accumulators into the particles (and zeroes them for the next
-  /// evaluation); kick_dt > 0: the step's second half-kick by kick_dt [s] in the same pass.
+  /// Sums the threads' accumulators into the particles (one thread: and zeroes them for the
+  /// next evaluation); kick_dt > 0: the step's second half-kick by kick_dt [s] in the same
+  /// pass.
   void reduce_accumulators(int nt, double kick_dt);
   void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
 
@@ -179,6 +181,7 @@ class Simulation {
   NeighborList<D> m_list;
   std::vector<Hot> m_hot;
   bool m_records_current = false;  // m_hot follows the particles (set by pack_records)
+  bool m_list_outdated = true;     // the list needs a rebuild (set by pack_records)
   bool m_acc_dirty = false;        // the accumulators may hold sums (an interrupted evaluation)
   double m_thermal_limit = 0.0;    // thermal_step_limit() of the last evaluation [s]
   std::vector<std::vector<Acc>> m_acc;        // per thread, per particle

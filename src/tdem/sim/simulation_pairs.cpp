@@ -260,14 +260,15 @@ void Simulation<D>::pack_records(double dt) {
   const int* material = p.material.data();
   m_hot.resize(n);
   Hot* hot = m_hot.data();
-  bool any_fixed = false;
+  bool any_fixed = false, moved = m_list.built_for() != p.size();
   int mat_lo = std::numeric_limits<int>::max(), mat_hi = std::numeric_limits<int>::lowest();
   const int nt = thread_count();
-#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(||           \
-                                                                                : any_fixed) \
-    reduction(min                                                                            \
-              : mat_lo) reduction(max                                                        \
-                                  : mat_hi)
+  const bool check_list = !moved;
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) \
+    reduction(||                                                      \
+              : any_fixed, moved) reduction(min                       \
+                                            : mat_lo) reduction(max   \
+                                                                : mat_hi)
   for (long i = 0; i < n; ++i) {
     const bool fixed = flags[i] & kFixedMotion;
     if (dt > 0.0 && !fixed) {  // first half-kick and drift
@@ -285,7 +286,9 @@ void Simulation<D>::pack_records(double dt) {
     any_fixed = any_fixed || fixed;
     mat_lo = std::min(mat_lo, material[i]);
     mat_hi = std::max(mat_hi, material[i]);
+    moved = moved || (check_list && m_list.moved_too_far(i, h.x, h.r));
   }
+  m_list_outdated = moved;
   m_any_fixed_motion = any_fixed;
   m_single_material = n > 0 && mat_lo == mat_hi ? mat_lo : -1;
   m_records_current = true;
@@ -353,8 +356,9 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
     const int team = omp_get_num_threads();
     for (int part = omp_get_thread_num(); part < nt; part += team) {
       auto& acc_vec = m_acc[part];
-      // zero: reduce_accumulators leaves them so
-      if (acc_vec.size() != static_cast<std::size_t>(n)) acc_vec.assign(n, Acc{});
+      // one thread: reduce_accumulators leaves them zero; several: each zeroes its own
+      // (zeroes written by the reducing threads would move lines between cores)
+      if (nt > 1 || acc_vec.size() != static_cast<std::size_t>(n)) acc_vec.assign(n, Acc{});
       Acc* acc = acc_vec.data();
       PairBlock<D>& blk = m_blocks[part];
       const std::uint32_t k_begin = offsets[m_row_split[part]];
@@ -406,8 +410,9 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
     const int team = omp_get_num_threads();
     for (int part = omp_get_thread_num(); part < nt; part += team) {
       auto& acc_vec = m_acc[part];
-      // zero: reduce_accumulators leaves them so
-      if (acc_vec.size() != static_cast<std::size_t>(n)) acc_vec.assign(n, Acc{});
+      // one thread: reduce_accumulators leaves them zero; several: each zeroes its own
+      // (zeroes written by the reducing threads would move lines between cores)
+      if (nt > 1 || acc_vec.size() != static_cast<std::size_t>(n)) acc_vec.assign(n, Acc{});
       Acc* acc = acc_vec.data();
       Tally tl{};
       // shares the heat of one contact between i (a) and j (b); sums the causes
@@ -501,5 +506,7 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
 
 template void Simulation<2>::pair_kernel(double);
 template void Simulation<3>::pair_kernel(double);
+template void Simulation<2>::pack_records(double);
+template void Simulation<3>::pack_records(double);
 
 }  // namespace tdem
