@@ -16,7 +16,7 @@ using namespace tdem;
 /// A dense, slightly compressed and shaken FCC packing of 2 materials in a box of 5 walls
 /// (open top, one hot wall), some particles held: every kernel path runs, contacts open
 /// and close.
-Simulation<3> dense_packing(int threads, bool reference_kernel = false) {
+Simulation<3> dense_packing(int threads, bool reference_kernel = false, bool more_walls = false) {
   Simulation<3> sim;
   const int iron = sim.materials.add(validation::make_material("iron", 1e8, 0.29, 7800, 0.5, 0.3));
   const int steel = sim.materials.add(validation::make_material("steel", 2e8, 0.3, 7850, 0.6, 0.4));
@@ -53,6 +53,14 @@ Simulation<3> dense_packing(int threads, bool reference_kernel = false) {
   Wall<3>* floor = wall(Vec3{{0, 0, -0.999e-3}}, Vec3{{0, 0, 1}});
   floor->thermal = WallThermal::fixed_temperature;
   floor->temperature = 350.0;
+  if (more_walls) {
+    // a heated side wall, and a cylinder around the box that the corner columns touch
+    sim.walls[1].thermal = WallThermal::heat_flux;
+    sim.walls[1].heat_flux = 2e5;  // [W/m^2]
+    Wall<3>* drum = wall(Vec3{{0.5 * (hi - 0.999e-3), 0.5 * (hi - 0.999e-3), 0}}, Vec3{{0, 0, 1}});
+    drum->kind = WallKind::cylinder;
+    drum->radius = std::sqrt(2.0) * 0.5 * (nx - 0.5) * a + r - 3e-6;
+  }
   sim.params.dt = 2e-7;
   sim.params.gravity = Vec3{{0, 0, -9.81}};
   sim.params.skin = 2e-4;
@@ -107,14 +115,20 @@ TEST(Threading, OneAndSeveralThreadsAgreeToRoundOff) {
 // The vectorised pair kernel against the scalar loop over evaluate_contact (both
 // materials, held particles, contacts that open): the same run to round-off.
 TEST(Threading, VectorisedKernelMatchesTheScalarReference) {
-  Simulation<3> reference = dense_packing(1, true);
-  reference.run(400);
-  for (int threads : {1, 2}) {
-    Simulation<3> vectorised = dense_packing(threads);
-    vectorised.run(400);
-    expect_same(reference, vectorised, 1e-9);
+  for (bool more_walls : {false, true}) {
+    Simulation<3> reference = dense_packing(1, true, more_walls);
+    reference.run(400);
+    for (int threads : {1, 2}) {
+      Simulation<3> vectorised = dense_packing(threads, false, more_walls);
+      vectorised.run(400);
+      expect_same(reference, vectorised, 1e-9);
+    }
+    EXPECT_NE(reference.ledger().mindlin_work, 0.0);  // tangential stiffness changed work
+    if (more_walls) {
+      EXPECT_GT(reference.walls.back().contacts, 0);  // the drum touches
+      EXPECT_LT(reference.walls[1].heat, 0.0);        // the heated wall gave heat
+    }
   }
-  EXPECT_NE(reference.ledger().mindlin_work, 0.0);  // tangential stiffness changed work
 }
 
 TEST(Threading, AGivenThreadCountIsReproducible) {

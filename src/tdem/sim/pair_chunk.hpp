@@ -11,6 +11,7 @@
 // spring plus dashpot in stick) share one square root and one division.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -138,8 +139,9 @@ struct PairLane {
 };
 
 /// The contact law of one pair (the body of the vector loops: no branch, every lane
-/// computes the same arithmetic). Advances the history by dt [s].
-template <int D>
+/// computes the same arithmetic). Advances the history by dt [s]. kWall: j is a wall
+/// (r_j = 0, m* = m_num / m_den, R* = R_i).
+template <int D, bool kWall = false>
 [[gnu::always_inline]] inline void evaluate_pair_lane(PairLane<D>& c, const PairChunkParams& pp,
                                                       double dt) {
   // guards the divisions of lanes whose result is not selected (smallest normal double)
@@ -159,7 +161,8 @@ template <int D>
   const double inv_dist = r_sum * m_den * inv;
   for (int a = 0; a < D; ++a) n[a] = d[a] * inv_dist;
   const double delta = r_sum - dist;
-  const double r_eff = ri * rj * (dist * m_den) * inv;
+  // (a wall: r_j = 0 and R* = R_i)
+  const double r_eff = kWall ? ri : ri * rj * (dist * m_den) * inv;
   const double m_eff = c.m_num * (dist * r_sum) * inv;
 
   const double e2 = pp.e2, g8 = pp.g8, c_n = pp.c_n, c_t = pp.c_t, mu = pp.friction;
@@ -274,6 +277,98 @@ template <int D>
   c.slip_heat = slide * spring_excess;
   c.stiffness_work = stick * spring_excess;
   c.damping_work = damping;
+}
+
+/// The list's arrays that the vector loop reads and writes, for one force evaluation.
+template <int D>
+struct PairSlots {
+  const std::uint32_t* offsets;     // CSR row starts of the list
+  const std::uint32_t* row;         // particle i of each slot
+  const std::uint32_t* partner;     // particle j of each slot
+  const PairParticle<D>* particle;  // the packed records
+  const std::uint8_t* flags;        // ParticleFlag bits
+  const int* material;              // material ids
+  const PairChunkParams* table;     // per material pair (a * n_mat + b)
+  int n_mat;
+  double* xi[D];  // history columns
+  double* td[D];
+  double* st;
+  double* nd;
+  double* conductance;  // per slot [W/K]
+};
+
+/// The contact law on every slot [k0, k0 + count) of the slots' history columns, inputs from
+/// the block, results into it (simulation_pairs.cpp; the walls' kernel with kWall: partner
+/// j is a wall, R* = R_i, r_j = 0). The arrays are copied into locals first: loads through a shared
+/// frame inside the loop would keep GCC from vectorising it.
+template <int D, bool kPerPair, bool kWall = false>
+void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
+                    const PairChunkParams& uniform, double fh, double dh, double dt,
+                    PairBlock<D>& blk) {
+  constexpr int S = kSpinComponents<D>;
+  double* __restrict h_xi[D];
+  double* __restrict h_td[D];
+  for (int a = 0; a < D; ++a) {
+    h_xi[a] = slots.xi[a] + k0;
+    h_td[a] = slots.td[a] + k0;
+  }
+  double* __restrict h_st = slots.st + k0;
+  double* __restrict h_nd = slots.nd + k0;
+  double* __restrict conductance = slots.conductance + k0;
+  const PairChunkParams cp = uniform;
+  // (no simd reduction clause: GCC 12 then leaves the loop scalar; the scatter sums)
+#pragma omp simd
+  for (int l = 0; l < count; ++l) {
+    PairLane<D> c;
+    for (int a = 0; a < D; ++a) {
+      c.d[a] = blk.d[a][l];
+      c.v_rel[a] = blk.v_rel[a][l];
+      c.xi[a] = h_xi[a][l];
+      c.tangential_damping[a] = h_td[a][l];
+    }
+    for (int s = 0; s < S; ++s) c.w_lever[s] = blk.w_lever[s][l];
+    const double r_i = blk.r_i[l], r_j = blk.r_j[l];
+    const bool touch = blk.touching[l] != 0.0;
+    c.r_i = r_i;
+    c.r_j = r_j;
+    c.m_num = blk.m_num[l];
+    c.m_den = blk.m_den[l];
+    c.stiffness = h_st[l];
+    c.normal_damping = h_nd[l];
+    PairChunkParams q = cp;
+    if constexpr (kPerPair) q = blk.params(l);
+    evaluate_pair_lane<D, kWall>(c, q, dt);
+    const double share_i = q.heat_share_i;
+    const double r_min = kWall || r_i < r_j ? r_i : r_j;
+
+    // a pair that is apart: empty history, nothing on the particles but the heat that
+    // releasing its contact books (zero when it had no history)
+    for (int a = 0; a < D; ++a) {
+      h_xi[a][l] = touch ? c.xi[a] : 0.0;
+      h_td[a][l] = touch ? c.tangential_damping[a] : 0.0;
+      blk.force[a][l] = touch ? c.force[a] : 0.0;
+    }
+    h_st[l] = touch ? c.stiffness : 0.0;
+    h_nd[l] = touch ? c.normal_damping : 0.0;
+    for (int s = 0; s < S; ++s) {
+      blk.torque_i[s][l] = touch ? r_i * c.lever[s] : 0.0;
+      blk.torque_j[s][l] = touch ? r_j * c.lever[s] : 0.0;
+    }
+    const double g = touch ? c.conductance : 0.0;
+    conductance[l] = g;
+    blk.conductance[l] = g;
+    blk.heat_flow[l] = g * blk.temperature_drop[l];
+    const double slip = touch ? c.slip_heat : 0.0;
+    const double damp = touch ? c.damping_work : c.release_damping;
+    const double heat = fh * slip + dh * damp;
+    blk.heat_i[l] = share_i * heat;
+    blk.heat_j[l] = (1.0 - share_i) * heat;
+    blk.elastic[l] = touch ? c.elastic : 0.0;
+    blk.friction[l] = slip;
+    blk.damping[l] = damp;
+    blk.stiffness[l] = touch ? c.stiffness_work : c.release_stiffness;
+    blk.overlap_ratio[l] = touch ? c.delta / r_min : 0.0;
+  }
 }
 
 }  // namespace tdem

@@ -131,7 +131,9 @@ class Simulation {
   void pair_kernel_chunked(double dt_history, int single_material);
   /// Any case: the fused scalar loop over evaluate_contact (single_material < 0: several).
   void pair_kernel_reference(double dt_history, bool any_fixed, int single_material);
-  void wall_kernel(double dt_history);
+  void wall_kernel(double dt_history);            // simulation_walls.cpp
+  void wall_kernel_chunked(double dt_history);    // the vector law, no rolling resistance
+  void wall_kernel_reference(double dt_history);  // the scalar loop over evaluate_contact
   void update_temperatures(double dt_thermal);
   /// Per-wall candidate lists: every particle that may touch the wall before the next
   /// neighbour-list rebuild (clearance < R + skin), plus any with open wall history.
@@ -184,10 +186,17 @@ class Simulation {
   bool m_list_outdated = true;     // the list needs a rebuild (set by pack_records)
   bool m_acc_dirty = false;        // the accumulators may hold sums (an interrupted evaluation)
   double m_thermal_limit = 0.0;    // thermal_step_limit() of the last evaluation [s]
-  std::vector<std::vector<Acc>> m_acc;        // per thread, per particle
-  std::vector<Tally> m_tally;                 // per thread
-  std::vector<PairBlock<D>> m_blocks;         // per thread: the vectorised kernel's results
-  std::vector<std::uint32_t> m_pair_row;      // row (particle i) of each list slot
+  std::vector<std::vector<Acc>> m_acc;    // per thread, per particle
+  std::vector<Tally> m_tally;             // per thread
+  std::vector<PairBlock<D>> m_blocks;     // per thread: the vectorised kernel's results
+  std::vector<std::uint32_t> m_pair_row;  // row (particle i) of each list slot
+  /// A thread's buffers of the walls' vector kernel: one chunk's histories and particles.
+  struct WallScratch {
+    ContactHistoryColumns<D> history;
+    std::vector<double> conductance;
+    std::uint32_t particle[kPairChunk];
+  };
+  std::vector<WallScratch> m_wall_scratch;    // per thread
   std::vector<PairChunkParams> m_pair_table;  // per material pair (a * n + b)
   std::vector<std::uint32_t> m_row_split;     // rows of thread t: [split[t], split[t+1])
   long m_split_builds = -1;

@@ -24,24 +24,6 @@ namespace tdem {
 
 namespace {
 
-/// The list's arrays that the vector loop reads and writes, for one force evaluation.
-template <int D>
-struct PairSlots {
-  const std::uint32_t* offsets;     // CSR row starts of the list
-  const std::uint32_t* row;         // particle i of each slot
-  const std::uint32_t* partner;     // particle j of each slot
-  const PairParticle<D>* particle;  // the packed records
-  const std::uint8_t* flags;        // ParticleFlag bits
-  const int* material;              // material ids
-  const PairChunkParams* table;     // per material pair (a * n_mat + b)
-  int n_mat;
-  double* xi[D];  // history columns
-  double* td[D];
-  double* st;
-  double* nd;
-  double* conductance;  // per slot [W/K]
-};
-
 /// The first pass over slots [k0, k0 + count): what the law needs of the two particles of
 /// each slot, from their records into the block's input columns (scalar: a gather costs no
 /// less than its loads here, and the law's vector loop then reads only columns). Walks the
@@ -97,79 +79,6 @@ void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBl
       blk->temperature_drop[l] = hi.temperature - hj.temperature;
       if constexpr (kPerPair) blk->set_params(l, row_table[material[j]]);
     }
-  }
-}
-
-/// The second pass: the contact law on every slot of the block, vectorised (see the file
-/// comment). The arrays are copied into locals first: loads through a shared frame inside
-/// the loop would keep GCC from vectorising it.
-template <int D, bool kPerPair>
-void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
-                    const PairChunkParams& uniform, double fh, double dh, double dt,
-                    PairBlock<D>& blk) {
-  constexpr int S = kSpinComponents<D>;
-  double* __restrict h_xi[D];
-  double* __restrict h_td[D];
-  for (int a = 0; a < D; ++a) {
-    h_xi[a] = slots.xi[a] + k0;
-    h_td[a] = slots.td[a] + k0;
-  }
-  double* __restrict h_st = slots.st + k0;
-  double* __restrict h_nd = slots.nd + k0;
-  double* __restrict conductance = slots.conductance + k0;
-  const PairChunkParams cp = uniform;
-  // (no simd reduction clause: GCC 12 then leaves the loop scalar; the scatter sums)
-#pragma omp simd
-  for (int l = 0; l < count; ++l) {
-    PairLane<D> c;
-    for (int a = 0; a < D; ++a) {
-      c.d[a] = blk.d[a][l];
-      c.v_rel[a] = blk.v_rel[a][l];
-      c.xi[a] = h_xi[a][l];
-      c.tangential_damping[a] = h_td[a][l];
-    }
-    for (int s = 0; s < S; ++s) c.w_lever[s] = blk.w_lever[s][l];
-    const double r_i = blk.r_i[l], r_j = blk.r_j[l];
-    const bool touch = blk.touching[l] != 0.0;
-    c.r_i = r_i;
-    c.r_j = r_j;
-    c.m_num = blk.m_num[l];
-    c.m_den = blk.m_den[l];
-    c.stiffness = h_st[l];
-    c.normal_damping = h_nd[l];
-    PairChunkParams q = cp;
-    if constexpr (kPerPair) q = blk.params(l);
-    evaluate_pair_lane<D>(c, q, dt);
-    const double share_i = q.heat_share_i;
-    const double r_min = r_i < r_j ? r_i : r_j;
-
-    // a pair that is apart: empty history, nothing on the particles but the heat that
-    // releasing its contact books (zero when it had no history)
-    for (int a = 0; a < D; ++a) {
-      h_xi[a][l] = touch ? c.xi[a] : 0.0;
-      h_td[a][l] = touch ? c.tangential_damping[a] : 0.0;
-      blk.force[a][l] = touch ? c.force[a] : 0.0;
-    }
-    h_st[l] = touch ? c.stiffness : 0.0;
-    h_nd[l] = touch ? c.normal_damping : 0.0;
-    for (int s = 0; s < S; ++s) {
-      blk.torque_i[s][l] = touch ? r_i * c.lever[s] : 0.0;
-      blk.torque_j[s][l] = touch ? r_j * c.lever[s] : 0.0;
-    }
-    const double g = touch ? c.conductance : 0.0;
-    conductance[l] = g;
-    blk.conductance[l] = g;
-    blk.heat_flow[l] = g * blk.temperature_drop[l];
-    const double slip = touch ? c.slip_heat : 0.0;
-    const double damp = touch ? c.damping_work : c.release_damping;
-    const double heat = fh * slip + dh * damp;
-    blk.heat_i[l] = share_i * heat;
-    blk.heat_j[l] = (1.0 - share_i) * heat;
-    blk.elastic[l] = touch ? c.elastic : 0.0;
-    blk.friction[l] = slip;
-    blk.damping[l] = damp;
-    blk.stiffness[l] = touch ? c.stiffness_work : c.release_stiffness;
-    blk.overlap_ratio[l] = touch ? c.delta / r_min : 0.0;
   }
 }
 

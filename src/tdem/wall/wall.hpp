@@ -16,22 +16,22 @@ template <int D>
 struct Wall {
   std::string name;
   WallKind kind = WallKind::plane;
-  Vec<D> point{};      ///< a point on the plane, or on the cylinder axis [m]
-  Vec<D> normal{};     ///< plane: unit normal pointing to the particles' side; cylinder: unit axis
-  double radius = 0.0; ///< cylinder radius [m] (particles inside)
+  Vec<D> point{};       ///< a point on the plane, or on the cylinder axis [m]
+  Vec<D> normal{};      ///< plane: unit normal pointing to the particles' side; cylinder: unit axis
+  double radius = 0.0;  ///< cylinder radius [m] (particles inside)
   int material = 0;
-  Vec<D> velocity{};   ///< translation velocity [m/s]
-  double mass = 0.0;   ///< > 0: a free rigid body moving along its normal (a hammer) [kg]
-  bool held = false;   ///< a free wall caught and held in place (it no longer moves)
+  Vec<D> velocity{};  ///< translation velocity [m/s]
+  double mass = 0.0;  ///< > 0: a free rigid body moving along its normal (a hammer) [kg]
+  bool held = false;  ///< a free wall caught and held in place (it no longer moves)
   WallThermal thermal = WallThermal::adiabatic;
   double temperature = 300.0;  ///< for fixed_temperature [K]
   double heat_flux = 0.0;      ///< for heat_flux: into the particles, per contact area [W/m^2]
 
   // accumulated during the run
-  double heat = 0.0;       ///< heat taken up by the wall (friction share + conduction) [J]
-  double work = 0.0;       ///< work done by the wall on the particles [J]
-  Vec<D> force{};          ///< force the particles exert on the wall in the last step [N]
-  int contacts = 0;        ///< particles touching in the last step
+  double heat = 0.0;  ///< heat taken up by the wall (friction share + conduction) [J]
+  double work = 0.0;  ///< work done by the wall on the particles [J]
+  Vec<D> force{};     ///< force the particles exert on the wall in the last step [N]
+  int contacts = 0;   ///< particles touching in the last step
 
   /// Visits every field (checkpoints, src/tdem/io/checkpoint.*).
   template <class Archive>
@@ -54,9 +54,9 @@ struct Wall {
       rel -= dot(rel, normal) * normal;
       const double rho = norm(rel);
       delta = r - (radius - rho);
-      if (delta <= 0.0 || rho <= 0.0) return false;
-      n = rel / rho;
-      return true;
+      if (rho <= 0.0) return false;
+      n = rel / rho;  // (also when apart: releasing a contact needs the normal)
+      return delta > 0.0;
     }
     return false;
   }

@@ -1,0 +1,272 @@
+// Simulation<D>::wall_kernel: the particle-wall contacts of one force evaluation, one thread
+// per wall. Without rolling resistance the touching candidates of each wall go in chunks
+// through the pair kernel's vector law (pair_chunk.hpp, with the wall as a partner of radius
+// 0: R* = R_i, m* = m_i); with it, or with params.reference_pair_kernel, the scalar loop over
+// evaluate_contact (wall_kernel_reference), the reference the vector path is tested against
+// (tests/unit/test_threading.cpp).
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "tdem/contact/hertz_mindlin.hpp"
+#include "tdem/sim/pair_chunk.hpp"
+#include "tdem/sim/simulation.hpp"
+
+namespace tdem {
+
+template <int D>
+void Simulation<D>::wall_kernel(double dt) {
+  if (params.contact.rolling_resistance || params.reference_pair_kernel)
+    wall_kernel_reference(dt);
+  else
+    wall_kernel_chunked(dt);
+}
+
+template <int D>
+void Simulation<D>::wall_kernel_chunked(double dt) {
+  auto& p = particles;
+  const int nt = static_cast<int>(m_acc.size());
+  const long n_walls = static_cast<long>(walls.size());
+  const int n_mat = materials.size();
+  const PairChunkParams* table = m_pair_table.data();  // filled by the pair kernel
+  const double fh = params.frictional_heat ? 1.0 : 0.0;
+  const double dh = params.damping_heat ? 1.0 : 0.0;
+  const bool damping_heat = params.damping_heat;
+  if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
+  if (m_wall_scratch.size() < static_cast<std::size_t>(nt)) m_wall_scratch.resize(nt);
+  long wall_contacts = 0;
+  double max_ratio = 0.0;
+  // one thread per wall (wall k on thread k mod nt: deterministic), into that thread's
+  // accumulators, tally and buffers
+#pragma omp parallel for num_threads(nt) if (nt > 1 && n_walls > 1) schedule(static, 1) \
+    reduction(+ : wall_contacts) reduction(max : max_ratio)
+  for (long k = 0; k < n_walls; ++k) {
+    const int t = nt > 1 && n_walls > 1 ? omp_get_thread_num() : 0;
+    Acc* acc = m_acc[t].data();
+    Tally& tl = m_tally[t];
+    PairBlock<D>& blk = m_blocks[t];
+    WallScratch& scratch = m_wall_scratch[t];
+    scratch.history.assign_empty(kPairChunk);
+    scratch.conductance.assign(kPairChunk, 0.0);
+    PairSlots<D> slots{};
+    for (int a = 0; a < D; ++a) {
+      slots.xi[a] = scratch.history.xi[a].data();
+      slots.td[a] = scratch.history.tangential_damping[a].data();
+    }
+    slots.st = scratch.history.stiffness.data();
+    slots.nd = scratch.history.normal_damping.data();
+    slots.conductance = scratch.conductance.data();
+
+    Wall<D>& w = walls[k];
+    w.force = Vec<D>{};
+    w.contacts = 0;
+    auto& hist = m_wall_history[k];
+    auto& wall_h = m_wall_conductance[k];
+    auto& wall_q = m_wall_flux[k];
+    double wall_heat = 0.0;
+    const auto& candidates = m_wall_candidates[k];
+    int count = 0;
+
+    // the chunk's touching candidates through the vector law, then into the particles
+    auto flush = [&] {
+      evaluate_slots<D, true, true>(slots, 0, count, PairChunkParams{}, fh, dh, dt, blk);
+      for (int l = 0; l < count; ++l) {
+        const std::uint32_t i = scratch.particle[l];
+        hist[i] = scratch.history.get(l);
+        Acc& a = acc[i];
+        Vec<D> f;
+        for (int d = 0; d < D; ++d) f[d] = blk.force[d][l];
+        a.f += f;
+        if constexpr (D == 3) {
+          for (int d = 0; d < 3; ++d) a.torque[d] += blk.torque_i[d][l];
+        } else {
+          a.torque += blk.torque_i[0][l];
+        }
+        w.force -= f;
+        ++w.contacts;
+        ++wall_contacts;
+        max_ratio = std::max(max_ratio, blk.overlap_ratio[l]);
+        tl.elastic += blk.elastic[l];
+        tl.friction += blk.friction[l];
+        tl.damping += blk.damping[l];
+        tl.stiffness += blk.stiffness[l];
+        a.heat_pending += blk.heat_i[l];
+        wall_heat += blk.heat_j[l];
+        // conduction into the wall by its thermal condition
+        if (w.thermal == WallThermal::fixed_temperature) {
+          const double g = blk.conductance[l];
+          a.heat_rate -= blk.heat_flow[l];  // g (T_i - T_wall)
+          a.conductance_sum += g;
+          wall_h[i] = g;
+        } else if (w.thermal == WallThermal::heat_flux) {
+          const double r = m_hot[i].r, delta = blk.overlap_ratio[l] * r;
+          const double ac = std::sqrt(r * delta) * params.contact.contact_radius_factor;
+          const double area =
+              D == 3
+                  ? std::numbers::pi * ac * ac
+                  : 2.0 * ac *
+                        (params.mass_model == MassModel2D::cylinder ? params.thickness : 2.0 * r);
+          const double q = w.heat_flux * area;
+          a.heat_rate += q;
+          wall_q[i] = q;
+        }
+      }
+      count = 0;
+    };
+
+    for (const std::uint32_t i : candidates) {
+      const Hot& hi = m_hot[i];
+      wall_h[i] = 0.0;
+      wall_q[i] = 0.0;
+      double delta = 0.0;
+      Vec<D> n{};
+      if (!w.touch(hi.x, hi.r, delta, n)) {
+        if (hist[i].active()) {  // the contact opens: release it
+          ContactInput<D> in;
+          in.n = n;
+          in.r_i = hi.r;
+          in.r_j = 0.0;
+          in.v_rel = hi.v - w.velocity;
+          in.w_i = hi.w;
+          in.w_j = Spin<D>{};
+          double damping = 0.0, stiffness = 0.0;
+          release_contact(in, hist[i], dt, damping, stiffness);
+          const double share = table[p.material[i] * n_mat + w.material].heat_share_i;
+          const double heat = damping_heat ? damping : 0.0;
+          acc[i].heat_pending += share * heat;
+          wall_heat += (1.0 - share) * heat;
+          tl.damping += damping;
+          tl.stiffness += stiffness;
+        }
+        continue;
+      }
+      // the wall as a partner of radius 0 at the contact point: d = n (R - delta)
+      const int l = count;
+      for (int d = 0; d < D; ++d) {
+        blk.d[d][l] = n[d] * (hi.r - delta);
+        blk.v_rel[d][l] = hi.v[d] - w.velocity[d];
+      }
+      if constexpr (D == 3) {
+        for (int d = 0; d < 3; ++d) blk.w_lever[d][l] = hi.r * hi.w[d];
+      } else {
+        blk.w_lever[0][l] = hi.r * hi.w;
+      }
+      blk.r_i[l] = hi.r;
+      blk.r_j[l] = 0.0;
+      blk.m_num[l] = hi.mass;
+      blk.m_den[l] = 1.0;
+      blk.touching[l] = 1.0;
+      blk.temperature_drop[l] = hi.temperature - w.temperature;
+      blk.set_params(l, table[p.material[i] * n_mat + w.material]);
+      scratch.history.set(l, hist[i]);
+      scratch.particle[l] = i;
+      if (++count == kPairChunk) flush();
+    }
+    if (count > 0) flush();
+    w.heat += wall_heat;
+  }
+  m_stats.wall_contacts += wall_contacts;
+  m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, max_ratio);
+}
+
+template <int D>
+void Simulation<D>::wall_kernel_reference(double dt) {
+  auto& p = particles;
+  const bool frictional_heat = params.frictional_heat, damping_heat = params.damping_heat;
+  const int nt = static_cast<int>(m_acc.size());
+  const long n_walls = static_cast<long>(walls.size());
+  long wall_contacts = 0;
+  double max_ratio = 0.0;
+  // one thread per wall (wall k on thread k mod nt: deterministic), into that thread's
+  // accumulators and tally
+#pragma omp parallel for num_threads(nt) if (nt > 1 && n_walls > 1) schedule(static, 1) \
+    reduction(+ : wall_contacts) reduction(max : max_ratio)
+  for (long k = 0; k < n_walls; ++k) {
+    const int t = nt > 1 && n_walls > 1 ? omp_get_thread_num() : 0;
+    Acc* acc = m_acc[t].data();
+    Tally& tl = m_tally[t];
+    Wall<D>& w = walls[k];
+    w.force = Vec<D>{};
+    w.contacts = 0;
+    auto& hist = m_wall_history[k];
+    auto& wall_h = m_wall_conductance[k];
+    auto& wall_q = m_wall_flux[k];
+    double wall_heat = 0.0;
+    auto book = [&](Acc& a, double share, double friction, double damping, double stiffness) {
+      const double heat = (frictional_heat ? friction : 0.0) + (damping_heat ? damping : 0.0);
+      a.heat_pending += share * heat;
+      wall_heat += (1.0 - share) * heat;
+      tl.friction += friction;
+      tl.damping += damping;
+      tl.stiffness += stiffness;
+    };
+    for (const std::uint32_t i : m_wall_candidates[k]) {
+      const Hot& hi = m_hot[i];
+      ContactInput<D> in;
+      wall_h[i] = 0.0;
+      wall_q[i] = 0.0;
+      if (!w.touch(hi.x, hi.r, in.delta, in.n)) {
+        if (hist[i].active()) {
+          in.r_i = hi.r;
+          in.r_j = 0.0;
+          in.v_rel = hi.v - w.velocity;
+          in.w_i = hi.w;
+          in.w_j = Spin<D>{};
+          double damping = 0.0, stiffness = 0.0;
+          release_contact(in, hist[i], dt, damping, stiffness);
+          book(acc[i], materials.pair(p.material[i], w.material).heat_share_i, 0.0, damping,
+               stiffness);
+        }
+        continue;
+      }
+      in.r_i = hi.r;
+      in.r_j = 0.0;
+      in.r_eff = hi.r;
+      in.m_eff = hi.mass;
+      in.v_rel = hi.v - w.velocity;
+      in.w_i = hi.w;
+      in.w_j = Spin<D>{};
+      in.i_eff = p.fixed_motion(i) ? 0.0 : p.inertia[i];
+      const PairParams& pp = materials.pair(p.material[i], w.material);
+      const ContactOutput<D> out = evaluate_contact(in, pp, params.contact, hist[i], dt);
+      Acc& a = acc[i];
+      a.f += out.force;
+      a.torque += out.torque_i;
+      w.force -= out.force;
+      ++w.contacts;
+      ++wall_contacts;
+      tl.elastic += out.elastic_energy;
+      max_ratio = std::max(max_ratio, in.delta / in.r_i);
+
+      // Heat: conduction into the wall by its thermal condition, then the dissipation shares.
+      if (w.thermal == WallThermal::fixed_temperature) {
+        const double q = out.conductance * (hi.temperature - w.temperature);
+        a.heat_rate -= q;
+        a.conductance_sum += out.conductance;
+        wall_h[i] = out.conductance;
+      } else if (w.thermal == WallThermal::heat_flux) {
+        const double ac = std::sqrt(in.r_eff * in.delta) * params.contact.contact_radius_factor;
+        const double area =
+            D == 3
+                ? std::numbers::pi * ac * ac
+                : 2.0 * ac *
+                      (params.mass_model == MassModel2D::cylinder ? params.thickness : 2.0 * hi.r);
+        const double q = w.heat_flux * area;
+        a.heat_rate += q;
+        wall_q[i] = q;
+      }
+      book(a, pp.heat_share_i, out.slip_heat + out.rolling_work, out.damping_work,
+           out.stiffness_work);
+    }
+    w.heat += wall_heat;
+  }
+  m_stats.wall_contacts += wall_contacts;
+  m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, max_ratio);
+}
+
+template void Simulation<2>::wall_kernel(double);
+template void Simulation<3>::wall_kernel(double);
+
+}  // namespace tdem
