@@ -134,6 +134,13 @@ class Simulation {
   void wall_kernel(double dt_history);            // simulation_walls.cpp
   void wall_kernel_chunked(double dt_history);    // the vector law, no rolling resistance
   void wall_kernel_reference(double dt_history);  // the scalar loop over evaluate_contact
+  /// body(k, thread, accumulators, tally, contacts, max_overlap_ratio) for every wall k, one
+  /// thread per wall; the counts go to m_stats.
+  template <class Body>
+  void for_each_wall(Body&& body);
+  /// Contact area of a particle of radius r with a wall at overlap delta [m^2] (2D: times
+  /// the disk's thickness) for heat-flux walls.
+  double wall_contact_area(double r, double delta) const;
   void update_temperatures(double dt_thermal);
   /// Per-wall candidate lists: every particle that may touch the wall before the next
   /// neighbour-list rebuild (clearance < R + skin), plus any with open wall history.

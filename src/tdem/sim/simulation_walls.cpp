@@ -25,27 +25,42 @@ void Simulation<D>::wall_kernel(double dt) {
 }
 
 template <int D>
-void Simulation<D>::wall_kernel_chunked(double dt) {
-  auto& p = particles;
+template <class Body>
+void Simulation<D>::for_each_wall(Body&& body) {
   const int nt = static_cast<int>(m_acc.size());
   const long n_walls = static_cast<long>(walls.size());
+  long wall_contacts = 0;
+  double max_ratio = 0.0;
+  // wall k on thread k mod nt (deterministic), into that thread's accumulators and tally
+#pragma omp parallel for num_threads(nt) if (nt > 1 && n_walls > 1) schedule(static, 1) \
+    reduction(+ : wall_contacts) reduction(max : max_ratio)
+  for (long k = 0; k < n_walls; ++k) {
+    const int t = nt > 1 && n_walls > 1 ? omp_get_thread_num() : 0;
+    body(k, t, m_acc[t].data(), m_tally[t], wall_contacts, max_ratio);
+  }
+  m_stats.wall_contacts += wall_contacts;
+  m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, max_ratio);
+}
+
+template <int D>
+double Simulation<D>::wall_contact_area(double r, double delta) const {
+  const double ac = std::sqrt(r * delta) * params.contact.contact_radius_factor;  // [m]
+  if constexpr (D == 3) return std::numbers::pi * ac * ac;
+  return 2.0 * ac * (params.mass_model == MassModel2D::cylinder ? params.thickness : 2.0 * r);
+}
+
+template <int D>
+void Simulation<D>::wall_kernel_chunked(double dt) {
+  auto& p = particles;
   const int n_mat = materials.size();
   const PairChunkParams* table = m_pair_table.data();  // filled by the pair kernel
   const double fh = params.frictional_heat ? 1.0 : 0.0;
   const double dh = params.damping_heat ? 1.0 : 0.0;
   const bool damping_heat = params.damping_heat;
+  const int nt = static_cast<int>(m_acc.size());
   if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
   if (m_wall_scratch.size() < static_cast<std::size_t>(nt)) m_wall_scratch.resize(nt);
-  long wall_contacts = 0;
-  double max_ratio = 0.0;
-  // one thread per wall (wall k on thread k mod nt: deterministic), into that thread's
-  // accumulators, tally and buffers
-#pragma omp parallel for num_threads(nt) if (nt > 1 && n_walls > 1) schedule(static, 1) \
-    reduction(+ : wall_contacts) reduction(max : max_ratio)
-  for (long k = 0; k < n_walls; ++k) {
-    const int t = nt > 1 && n_walls > 1 ? omp_get_thread_num() : 0;
-    Acc* acc = m_acc[t].data();
-    Tally& tl = m_tally[t];
+  for_each_wall([&](long k, int t, Acc* acc, Tally& tl, long& wall_contacts, double& max_ratio) {
     PairBlock<D>& blk = m_blocks[t];
     WallScratch& scratch = m_wall_scratch[t];
     scratch.history.assign_empty(kPairChunk);
@@ -101,14 +116,8 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
           a.conductance_sum += g;
           wall_h[i] = g;
         } else if (w.thermal == WallThermal::heat_flux) {
-          const double r = m_hot[i].r, delta = blk.overlap_ratio[l] * r;
-          const double ac = std::sqrt(r * delta) * params.contact.contact_radius_factor;
-          const double area =
-              D == 3
-                  ? std::numbers::pi * ac * ac
-                  : 2.0 * ac *
-                        (params.mass_model == MassModel2D::cylinder ? params.thickness : 2.0 * r);
-          const double q = w.heat_flux * area;
+          const double r = m_hot[i].r;
+          const double q = w.heat_flux * wall_contact_area(r, blk.overlap_ratio[l] * r);
           a.heat_rate += q;
           wall_q[i] = q;
         }
@@ -166,27 +175,14 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
     }
     if (count > 0) flush();
     w.heat += wall_heat;
-  }
-  m_stats.wall_contacts += wall_contacts;
-  m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, max_ratio);
+  });
 }
 
 template <int D>
 void Simulation<D>::wall_kernel_reference(double dt) {
   auto& p = particles;
   const bool frictional_heat = params.frictional_heat, damping_heat = params.damping_heat;
-  const int nt = static_cast<int>(m_acc.size());
-  const long n_walls = static_cast<long>(walls.size());
-  long wall_contacts = 0;
-  double max_ratio = 0.0;
-  // one thread per wall (wall k on thread k mod nt: deterministic), into that thread's
-  // accumulators and tally
-#pragma omp parallel for num_threads(nt) if (nt > 1 && n_walls > 1) schedule(static, 1) \
-    reduction(+ : wall_contacts) reduction(max : max_ratio)
-  for (long k = 0; k < n_walls; ++k) {
-    const int t = nt > 1 && n_walls > 1 ? omp_get_thread_num() : 0;
-    Acc* acc = m_acc[t].data();
-    Tally& tl = m_tally[t];
+  for_each_wall([&](long k, int, Acc* acc, Tally& tl, long& wall_contacts, double& max_ratio) {
     Wall<D>& w = walls[k];
     w.force = Vec<D>{};
     w.contacts = 0;
@@ -247,13 +243,7 @@ void Simulation<D>::wall_kernel_reference(double dt) {
         a.conductance_sum += out.conductance;
         wall_h[i] = out.conductance;
       } else if (w.thermal == WallThermal::heat_flux) {
-        const double ac = std::sqrt(in.r_eff * in.delta) * params.contact.contact_radius_factor;
-        const double area =
-            D == 3
-                ? std::numbers::pi * ac * ac
-                : 2.0 * ac *
-                      (params.mass_model == MassModel2D::cylinder ? params.thickness : 2.0 * hi.r);
-        const double q = w.heat_flux * area;
+        const double q = w.heat_flux * wall_contact_area(hi.r, in.delta);
         a.heat_rate += q;
         wall_q[i] = q;
       }
@@ -261,9 +251,7 @@ void Simulation<D>::wall_kernel_reference(double dt) {
            out.stiffness_work);
     }
     w.heat += wall_heat;
-  }
-  m_stats.wall_contacts += wall_contacts;
-  m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, max_ratio);
+  });
 }
 
 template void Simulation<2>::wall_kernel(double);
