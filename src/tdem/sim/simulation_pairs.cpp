@@ -1,16 +1,16 @@
 // Simulation<D>::pair_kernel: the particle-particle contacts of one force evaluation.
 //
-// The half list is walked in chunks of kPairChunk consecutive slots, two passes per chunk,
-// both in the L1 cache. The first is one vector loop (pair_chunk.hpp's evaluate_pair_lane
-// over the lanes): it reads the two particles' records by index, the slot's history columns
-// in place, evaluates the law for every slot, touching or not, and keeps the results of the
-// touching ones: the new history and conductance go straight back to the list's columns (a
-// pair that is apart gets empty history, and what releasing its contact books is summed),
-// forces, torques and heat go to the chunk's PairBlock. The second pass adds the block to the
-// thread's accumulators: row i's sums stay in registers while the row lasts, partner j's are
-// added one by one. Rolling resistance takes the fused scalar loop over evaluate_contact
-// (pair_kernel_reference), the reference the vectorised path is tested against
-// (tests/unit/test_pair_kernel.cpp).
+// The half list is walked in chunks of kPairChunk consecutive slots, three passes per chunk,
+// all in the L1 cache. gather_slots (scalar, row by row) copies what the law needs of the
+// two particles of each slot from their packed records into the chunk's PairBlock.
+// evaluate_slots (pair_chunk.hpp: evaluate_pair_lane in one vector loop) evaluates the law
+// for every slot, touching or not, reading and writing the slot's history columns in place
+// and keeping the results of the touching ones (a pair that is apart gets empty history and
+// books what releasing its contact costs). scatter_slots adds the block to the thread's
+// accumulators: row i's sums stay in registers while the row lasts, partner j's are added
+// one by one. Rolling resistance (or SimParams::reference_pair_kernel) takes the fused
+// scalar loop over evaluate_contact (pair_kernel_reference), the reference the vectorised
+// path is tested against (tests/unit/test_pair_kernel.cpp, tests/unit/test_threading.cpp).
 #include <omp.h>
 
 #include <algorithm>
