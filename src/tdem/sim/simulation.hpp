@@ -135,7 +135,8 @@ class Simulation {
   void wall_kernel_chunked(double dt_history);    // the vector law, no rolling resistance
   void wall_kernel_reference(double dt_history);  // the scalar loop over evaluate_contact
   /// body(k, thread, accumulators, tally, contacts, max_overlap_ratio) for every wall k, one
-  /// thread per wall; the counts go to m_stats.
+  /// thread per wall, after zeroing the wall's force and contact count; the counts go to
+  /// m_stats.
   template <class Body>
   void for_each_wall(Body&& body);
   /// Contact area of a particle of radius r with a wall at overlap delta [m^2] (2D: times
@@ -163,6 +164,17 @@ class Simulation {
     in.v_rel = hi.v - hj.v;
     in.w_i = hi.w;
     in.w_j = hj.w;
+    return in;
+  }
+  /// The same for particle i against wall w (a partner of radius 0 moving with the wall).
+  static ContactInput<D> wall_kinematics(const Hot& hi, const Wall<D>& w, const Vec<D>& n) {
+    ContactInput<D> in;
+    in.n = n;
+    in.r_i = hi.r;
+    in.r_j = 0.0;
+    in.v_rel = hi.v - w.velocity;
+    in.w_i = hi.w;
+    in.w_j = Spin<D>{};
     return in;
   }
   /// What a force evaluation adds to a particle (one buffer per thread).

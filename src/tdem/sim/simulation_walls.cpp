@@ -36,6 +36,8 @@ void Simulation<D>::for_each_wall(Body&& body) {
     reduction(+ : wall_contacts) reduction(max : max_ratio)
   for (long k = 0; k < n_walls; ++k) {
     const int t = nt > 1 && n_walls > 1 ? omp_get_thread_num() : 0;
+    walls[k].force = Vec<D>{};
+    walls[k].contacts = 0;
     body(k, t, m_acc[t].data(), m_tally[t], wall_contacts, max_ratio);
   }
   m_stats.wall_contacts += wall_contacts;
@@ -75,8 +77,6 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
     slots.conductance = scratch.conductance.data();
 
     Wall<D>& w = walls[k];
-    w.force = Vec<D>{};
-    w.contacts = 0;
     auto& hist = m_wall_history[k];
     auto& wall_h = m_wall_conductance[k];
     auto& wall_q = m_wall_flux[k];
@@ -133,15 +133,8 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
       Vec<D> n{};
       if (!w.touch(hi.x, hi.r, delta, n)) {
         if (hist[i].active()) {  // the contact opens: release it
-          ContactInput<D> in;
-          in.n = n;
-          in.r_i = hi.r;
-          in.r_j = 0.0;
-          in.v_rel = hi.v - w.velocity;
-          in.w_i = hi.w;
-          in.w_j = Spin<D>{};
           double damping = 0.0, stiffness = 0.0;
-          release_contact(in, hist[i], dt, damping, stiffness);
+          release_contact(wall_kinematics(hi, w, n), hist[i], dt, damping, stiffness);
           const double share = table[p.material[i] * n_mat + w.material].heat_share_i;
           const double heat = damping_heat ? damping : 0.0;
           acc[i].heat_pending += share * heat;
@@ -184,8 +177,6 @@ void Simulation<D>::wall_kernel_reference(double dt) {
   const bool frictional_heat = params.frictional_heat, damping_heat = params.damping_heat;
   for_each_wall([&](long k, int, Acc* acc, Tally& tl, long& wall_contacts, double& max_ratio) {
     Wall<D>& w = walls[k];
-    w.force = Vec<D>{};
-    w.contacts = 0;
     auto& hist = m_wall_history[k];
     auto& wall_h = m_wall_conductance[k];
     auto& wall_q = m_wall_flux[k];
@@ -205,13 +196,8 @@ void Simulation<D>::wall_kernel_reference(double dt) {
       wall_q[i] = 0.0;
       if (!w.touch(hi.x, hi.r, in.delta, in.n)) {
         if (hist[i].active()) {
-          in.r_i = hi.r;
-          in.r_j = 0.0;
-          in.v_rel = hi.v - w.velocity;
-          in.w_i = hi.w;
-          in.w_j = Spin<D>{};
           double damping = 0.0, stiffness = 0.0;
-          release_contact(in, hist[i], dt, damping, stiffness);
+          release_contact(wall_kinematics(hi, w, in.n), hist[i], dt, damping, stiffness);
           book(acc[i], materials.pair(p.material[i], w.material).heat_share_i, 0.0, damping,
                stiffness);
         }
