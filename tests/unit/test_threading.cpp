@@ -139,3 +139,36 @@ TEST(Threading, AGivenThreadCountIsReproducible) {
 }
 
 }  // namespace
+
+namespace {
+
+// A sphere whose centre is past a plane wall (overlap 1.2 R, as in a blow-up the health
+// check reports): the vector wall kernel hands it to the scalar law, so both paths give the
+// same finite force.
+TEST(Threading, WallContactBeyondTheCentreTakesTheScalarLaw) {
+  auto force_on = [](bool reference) {
+    Simulation<3> sim;
+    sim.materials.add(validation::make_material("iron", 1e8, 0.29, 7800, 0.5, 0.3));
+    sim.materials.finalize(DampingModel::calibrated);
+    const double r = 1e-3;
+    sim.particles.add(Vec3{{0.0, 0.0, -0.2 * r}}, r, 0);  // centre 0.2 R below the floor
+    sim.particles.v[0] = Vec3{{0.01, 0.0, -0.01}};
+    Wall<3> floor;
+    floor.point = Vec3{};
+    floor.normal = Vec3{{0, 0, 1}};
+    sim.walls.push_back(floor);
+    sim.params.dt = 1e-8;
+    sim.params.reference_pair_kernel = reference;
+    sim.setup();
+    sim.step();
+    return sim.particles.f[0];
+  };
+  const Vec3 vec = force_on(false), ref = force_on(true);
+  for (int d = 0; d < 3; ++d) {
+    ASSERT_TRUE(std::isfinite(vec[d]));
+    EXPECT_EQ(vec[d], ref[d]);  // the same scalar law on the same input
+  }
+  EXPECT_GT(vec[2], 0.0);  // pushed back up
+}
+
+}  // namespace

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "tdem/contact/hertz_mindlin.hpp"
 #include "tdem/core/error.hpp"
@@ -48,7 +49,6 @@ void Simulation<D>::setup() {
   m_wall_conductance.assign(walls.size(), std::vector<double>(n, 0.0));
   m_wall_flux.assign(walls.size(), std::vector<double>(n, 0.0));
   m_wall_force_old.assign(walls.size(), Vec<D>{});
-  m_conductance_sum.assign(n, 0.0);
   m_t0 = p.temperature;
 
   // Gravitational datum: the lowest point of the initial packing along g.
@@ -173,9 +173,8 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
   m_stats = ContactStats{};
   m_elastic = 0.0;
   m_acc.resize(nt);
-  if (m_acc_dirty)
-    for (auto& a : m_acc) a.assign(a.size(), Acc{});
-  m_acc_dirty = true;
+  // the kernels zero the accumulators unless the last reduction left them zero
+  m_acc_reusable = std::exchange(m_acc_zero, false) && m_acc.size() == static_cast<std::size_t>(nt);
   m_tally.assign(nt, Tally{});
   // row split: equal pair counts per thread (deterministic for a given thread count), and
   // the row of each list slot
@@ -201,10 +200,15 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
   // setup and outside re-evaluations (dt 0) may follow hand-made moves: rebuild the walls'
   // candidates then; in the step they follow the list.
   if (dt_history == 0.0 || !wall_candidates_valid()) build_wall_candidates();
+  // the vector kernels' constants per material pair (a * n + b), particles and walls alike
+  const int n_mat = materials.size();
+  m_pair_table.resize(static_cast<std::size_t>(n_mat) * n_mat);
+  for (int a = 0; a < n_mat; ++a)
+    for (int b = 0; b < n_mat; ++b)
+      m_pair_table[a * n_mat + b] = PairChunkParams::of(materials.pair(a, b), params.contact);
   pair_kernel(dt_history);
   wall_kernel(dt_history);
   reduce_accumulators(nt, kick ? 0.5 * dt_history : 0.0);
-  m_acc_dirty = false;
   m_records_current = false;  // until the next pack_records
 }
 
@@ -218,12 +222,11 @@ void Simulation<D>::reduce_accumulators(int nt, double kick_dt) {
 #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(min : limit)
   for (long i = 0; i < n; ++i) {
     Acc s = m_acc[0][i];
-    if (nt == 1) m_acc[0][i] = Acc{};  // (several threads zero their own in the kernel)
+    if (nt == 1) m_acc[0][i] = Acc{};  // (several threads zero their own in the kernels)
     for (int t = 1; t < nt; ++t) s.add(m_acc[t][i]);
     p.f[i] = p.mass[i] * g + s.f;
     p.torque[i] = s.torque;
     p.heat_rate[i] = s.heat_rate;
-    m_conductance_sum[i] = s.conductance_sum;
     p.heat_pending[i] += s.heat_pending;
     if (s.conductance_sum > 0.0) limit = std::min(limit, p.heat_capacity[i] / s.conductance_sum);
     if (kick_dt > 0.0 && !(flags[i] & kFixedMotion)) {  // the step's second half-kick
@@ -232,6 +235,7 @@ void Simulation<D>::reduce_accumulators(int nt, double kick_dt) {
     }
   }
   m_thermal_limit = limit;
+  m_acc_zero = nt == 1;
   double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
   for (const Tally& tl : m_tally) {
     elastic += tl.elastic;
@@ -256,7 +260,7 @@ template <int D>
 void Simulation<D>::update_temperatures(double dt_thermal) {
   auto& p = particles;
   const std::size_t n = p.size();
-  const double limit = m_thermal_limit;  // thermal_step_limit() of this evaluation
+  const double limit = m_thermal_limit;
   int substeps = 1;
   if (dt_thermal > limit) {
     if (!params.thermal_substep)
@@ -336,15 +340,6 @@ void Simulation<D>::apply_thermal_expansion() {
     const double alpha = materials[p.material[i]].expansion;
     p.radius[i] = p.radius0[i] * (1.0 + alpha * (p.temperature[i] - params.reference_temperature));
   }
-}
-
-template <int D>
-double Simulation<D>::thermal_step_limit() const {
-  double limit = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < particles.size(); ++i)
-    if (m_conductance_sum[i] > 0.0)
-      limit = std::min(limit, particles.heat_capacity[i] / m_conductance_sum[i]);
-  return limit;
 }
 
 template <int D>

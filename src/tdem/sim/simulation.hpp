@@ -1,6 +1,7 @@
 #pragma once
 // Simulation<D>: particles, materials, walls, the neighbour list and the per-step path of a
 // coupled thermo-mechanical stage (velocity Verlet, MODEL.md §3–4).
+#include <limits>
 #include <vector>
 
 #include "tdem/neighbor/neighbor_list.hpp"
@@ -58,7 +59,7 @@ class Simulation {
 
   /// Explicit thermal stability limit min_i m_i c_i / sum_j H_ij from the last force
   /// evaluation [s]; +inf when nothing conducts.
-  double thermal_step_limit() const;
+  double thermal_step_limit() const { return m_thermal_limit; }
 
   /// The contact network of the last force evaluation as a conductance graph (for the
   /// relaxation stage and the effective-conductivity tool). Wall contacts become reservoir
@@ -110,7 +111,7 @@ class Simulation {
   void persist(Archive& ar) {
     ar(particles, walls, m_list, m_wall_candidates, m_wall_point_build, m_wall_builds,
        m_any_fixed_motion, m_single_material, m_wall_history, m_wall_conductance, m_wall_flux,
-       m_wall_force_old, m_conductance_sum, m_t0, m_datum, m_time, m_steps, m_thermal_substeps,
+       m_wall_force_old, m_thermal_limit, m_t0, m_datum, m_time, m_steps, m_thermal_substeps,
        m_initial_energy, m_dissipated, m_friction_heat, m_damping_heat, m_mindlin_work,
        m_external_wall_heat, m_heat_thermostats, m_elastic, m_stats);
     m_split_builds = -1;  // the thread split follows the restored list
@@ -198,13 +199,22 @@ class Simulation {
     double max_overlap_ratio = 0.0;
     long contacts = 0;
   };
+  /// Releases the open contact of particle i with wall k (unit normal n): books its damping
+  /// and stiffness work and the heat.
+  void wall_release(std::size_t k, std::uint32_t i, const Vec<D>& n, double dt, Acc& a, Tally& tl,
+                    double& wall_heat);
+  /// One touching contact of particle i with wall k (in: overlap and normal) through
+  /// evaluate_contact, into a, tl, the wall and the counts (the reference kernel, and the
+  /// vector kernel for a centre on or beyond the wall surface).
+  void wall_contact_scalar(std::size_t k, std::uint32_t i, ContactInput<D> in, double dt, Acc& a,
+                           Tally& tl, double& wall_heat, long& contacts, double& max_ratio);
 
   NeighborList<D> m_list;
   std::vector<Hot> m_hot;
   bool m_records_current = false;  // m_hot follows the particles (set by pack_records)
   bool m_list_outdated = true;     // the list needs a rebuild (set by pack_records)
-  bool m_acc_dirty = false;        // the accumulators may hold sums (an interrupted evaluation)
-  double m_thermal_limit = 0.0;    // thermal_step_limit() of the last evaluation [s]
+  bool m_acc_zero = false;         // every accumulator is zero (a one-thread reduction zeroes them)
+  bool m_acc_reusable = false;     // this evaluation may skip zeroing them (set by compute_forces)
   std::vector<std::vector<Acc>> m_acc;    // per thread, per particle
   std::vector<Tally> m_tally;             // per thread
   std::vector<PairBlock<D>> m_blocks;     // per thread: the vectorised kernel's results
@@ -227,10 +237,11 @@ class Simulation {
   std::vector<std::vector<ContactHistory<D>>> m_wall_history;  // per wall, per particle
   std::vector<std::vector<double>> m_wall_conductance;         // per wall, per particle [W/K]
   std::vector<std::vector<double>> m_wall_flux;                // per wall, per particle inflow [W]
-  std::vector<Vec<D>> m_wall_force_old;   // wall forces of the previous step [N]
-  std::vector<double> m_conductance_sum;  // sum_j H_ij per particle [W/K]
-  std::vector<double> m_t0;               // initial temperatures [K]
-  Vec<D> m_datum{};                       // gravitational datum [m]
+  std::vector<Vec<D>> m_wall_force_old;  // wall forces of the previous step [N]
+  /// min_i m_i c_i / sum_j H_ij of the last evaluation (computed in the reduction) [s]
+  double m_thermal_limit = std::numeric_limits<double>::infinity();
+  std::vector<double> m_t0;  // initial temperatures [K]
+  Vec<D> m_datum{};          // gravitational datum [m]
   double m_time = 0.0;
   long m_steps = 0;
   long m_thermal_substeps = 0;

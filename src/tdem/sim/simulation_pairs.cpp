@@ -234,14 +234,9 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
   const double fh = params.frictional_heat ? 1.0 : 0.0;
   const double dh = params.damping_heat ? 1.0 : 0.0;
   const int n_mat = materials.size();
-  m_pair_table.resize(static_cast<std::size_t>(n_mat) * n_mat);
-  for (int a = 0; a < n_mat; ++a)
-    for (int b = 0; b < n_mat; ++b)
-      m_pair_table[a * n_mat + b] = PairChunkParams::of(materials.pair(a, b), params.contact);
-  const PairChunkParams* table = m_pair_table.data();
+  const PairChunkParams* table = m_pair_table.data();  // (compute_forces fills it)
   const PairChunkParams cp = kPerPair ? PairChunkParams{} : table[single_material * (n_mat + 1)];
   PairSlots<D> slots;
-  slots.offsets = offsets;
   slots.offsets = offsets;
   slots.row = pair_row;
   slots.partner = partners;
@@ -265,9 +260,10 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
     const int team = omp_get_num_threads();
     for (int part = omp_get_thread_num(); part < nt; part += team) {
       auto& acc_vec = m_acc[part];
-      // one thread: reduce_accumulators leaves them zero; several: each zeroes its own
-      // (zeroes written by the reducing threads would move lines between cores)
-      if (nt > 1 || acc_vec.size() != static_cast<std::size_t>(n)) acc_vec.assign(n, Acc{});
+      // zeroed by its own thread (zeroes written by the reducing threads would move lines
+      // between cores), unless a one-thread reduction left them zero
+      if (!m_acc_reusable || acc_vec.size() != static_cast<std::size_t>(n))
+        acc_vec.assign(n, Acc{});
       Acc* acc = acc_vec.data();
       PairBlock<D>& blk = m_blocks[part];
       const std::uint32_t k_begin = offsets[m_row_split[part]];
@@ -319,9 +315,10 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
     const int team = omp_get_num_threads();
     for (int part = omp_get_thread_num(); part < nt; part += team) {
       auto& acc_vec = m_acc[part];
-      // one thread: reduce_accumulators leaves them zero; several: each zeroes its own
-      // (zeroes written by the reducing threads would move lines between cores)
-      if (nt > 1 || acc_vec.size() != static_cast<std::size_t>(n)) acc_vec.assign(n, Acc{});
+      // zeroed by its own thread (zeroes written by the reducing threads would move lines
+      // between cores), unless a one-thread reduction left them zero
+      if (!m_acc_reusable || acc_vec.size() != static_cast<std::size_t>(n))
+        acc_vec.assign(n, Acc{});
       Acc* acc = acc_vec.data();
       Tally tl{};
       // shares the heat of one contact between i (a) and j (b); sums the causes

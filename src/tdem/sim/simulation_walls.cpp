@@ -52,13 +52,72 @@ double Simulation<D>::wall_contact_area(double r, double delta) const {
 }
 
 template <int D>
+void Simulation<D>::wall_release(std::size_t k, std::uint32_t i, const Vec<D>& n, double dt, Acc& a,
+                                 Tally& tl, double& wall_heat) {
+  const Wall<D>& w = walls[k];
+  double damping = 0.0, stiffness = 0.0;
+  release_contact(wall_kinematics(m_hot[i], w, n), m_wall_history[k][i], dt, damping, stiffness);
+  const double share = materials.pair(particles.material[i], w.material).heat_share_i;
+  const double heat = params.damping_heat ? damping : 0.0;
+  a.heat_pending += share * heat;
+  wall_heat += (1.0 - share) * heat;
+  tl.damping += damping;
+  tl.stiffness += stiffness;
+}
+
+template <int D>
+void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t i, ContactInput<D> in,
+                                        double dt, Acc& a, Tally& tl, double& wall_heat,
+                                        long& contacts, double& max_ratio) {
+  const auto& p = particles;
+  Wall<D>& w = walls[k];
+  const Hot& hi = m_hot[i];
+  in.r_i = hi.r;
+  in.r_j = 0.0;
+  in.r_eff = hi.r;
+  in.m_eff = hi.mass;
+  in.v_rel = hi.v - w.velocity;
+  in.w_i = hi.w;
+  in.w_j = Spin<D>{};
+  in.i_eff = p.fixed_motion(i) ? 0.0 : p.inertia[i];
+  const PairParams& pp = materials.pair(p.material[i], w.material);
+  const ContactOutput<D> out = evaluate_contact(in, pp, params.contact, m_wall_history[k][i], dt);
+  a.f += out.force;
+  a.torque += out.torque_i;
+  w.force -= out.force;
+  ++w.contacts;
+  ++contacts;
+  tl.elastic += out.elastic_energy;
+  max_ratio = std::max(max_ratio, in.delta / in.r_i);
+
+  // Heat: conduction into the wall by its thermal condition, then the dissipation shares.
+  if (w.thermal == WallThermal::fixed_temperature) {
+    const double q = out.conductance * (hi.temperature - w.temperature);
+    a.heat_rate -= q;
+    a.conductance_sum += out.conductance;
+    m_wall_conductance[k][i] = out.conductance;
+  } else if (w.thermal == WallThermal::heat_flux) {
+    const double q = w.heat_flux * wall_contact_area(hi.r, in.delta);
+    a.heat_rate += q;
+    m_wall_flux[k][i] = q;
+  }
+  const double friction = out.slip_heat + out.rolling_work;
+  const double heat =
+      (params.frictional_heat ? friction : 0.0) + (params.damping_heat ? out.damping_work : 0.0);
+  a.heat_pending += pp.heat_share_i * heat;
+  wall_heat += (1.0 - pp.heat_share_i) * heat;
+  tl.friction += friction;
+  tl.damping += out.damping_work;
+  tl.stiffness += out.stiffness_work;
+}
+
+template <int D>
 void Simulation<D>::wall_kernel_chunked(double dt) {
   auto& p = particles;
   const int n_mat = materials.size();
-  const PairChunkParams* table = m_pair_table.data();  // filled by the pair kernel
+  const PairChunkParams* table = m_pair_table.data();  // (compute_forces fills it)
   const double fh = params.frictional_heat ? 1.0 : 0.0;
   const double dh = params.damping_heat ? 1.0 : 0.0;
-  const bool damping_heat = params.damping_heat;
   const int nt = static_cast<int>(m_acc.size());
   if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
   if (m_wall_scratch.size() < static_cast<std::size_t>(nt)) m_wall_scratch.resize(nt);
@@ -132,16 +191,14 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
       double delta = 0.0;
       Vec<D> n{};
       if (!w.touch(hi.x, hi.r, delta, n)) {
-        if (hist[i].active()) {  // the contact opens: release it
-          double damping = 0.0, stiffness = 0.0;
-          release_contact(wall_kinematics(hi, w, n), hist[i], dt, damping, stiffness);
-          const double share = table[p.material[i] * n_mat + w.material].heat_share_i;
-          const double heat = damping_heat ? damping : 0.0;
-          acc[i].heat_pending += share * heat;
-          wall_heat += (1.0 - share) * heat;
-          tl.damping += damping;
-          tl.stiffness += stiffness;
-        }
+        if (hist[i].active()) wall_release(k, i, n, dt, acc[i], tl, wall_heat);
+        continue;
+      }
+      if (!(delta < hi.r)) {  // centre on or beyond the surface: no d = n (R - delta)
+        ContactInput<D> in;
+        in.delta = delta;
+        in.n = n;
+        wall_contact_scalar(k, i, in, dt, acc[i], tl, wall_heat, wall_contacts, max_ratio);
         continue;
       }
       // the wall as a partner of radius 0 at the contact point: d = n (R - delta)
@@ -173,68 +230,22 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
 
 template <int D>
 void Simulation<D>::wall_kernel_reference(double dt) {
-  auto& p = particles;
-  const bool frictional_heat = params.frictional_heat, damping_heat = params.damping_heat;
   for_each_wall([&](long k, int, Acc* acc, Tally& tl, long& wall_contacts, double& max_ratio) {
     Wall<D>& w = walls[k];
     auto& hist = m_wall_history[k];
     auto& wall_h = m_wall_conductance[k];
     auto& wall_q = m_wall_flux[k];
     double wall_heat = 0.0;
-    auto book = [&](Acc& a, double share, double friction, double damping, double stiffness) {
-      const double heat = (frictional_heat ? friction : 0.0) + (damping_heat ? damping : 0.0);
-      a.heat_pending += share * heat;
-      wall_heat += (1.0 - share) * heat;
-      tl.friction += friction;
-      tl.damping += damping;
-      tl.stiffness += stiffness;
-    };
     for (const std::uint32_t i : m_wall_candidates[k]) {
       const Hot& hi = m_hot[i];
       ContactInput<D> in;
       wall_h[i] = 0.0;
       wall_q[i] = 0.0;
       if (!w.touch(hi.x, hi.r, in.delta, in.n)) {
-        if (hist[i].active()) {
-          double damping = 0.0, stiffness = 0.0;
-          release_contact(wall_kinematics(hi, w, in.n), hist[i], dt, damping, stiffness);
-          book(acc[i], materials.pair(p.material[i], w.material).heat_share_i, 0.0, damping,
-               stiffness);
-        }
+        if (hist[i].active()) wall_release(k, i, in.n, dt, acc[i], tl, wall_heat);
         continue;
       }
-      in.r_i = hi.r;
-      in.r_j = 0.0;
-      in.r_eff = hi.r;
-      in.m_eff = hi.mass;
-      in.v_rel = hi.v - w.velocity;
-      in.w_i = hi.w;
-      in.w_j = Spin<D>{};
-      in.i_eff = p.fixed_motion(i) ? 0.0 : p.inertia[i];
-      const PairParams& pp = materials.pair(p.material[i], w.material);
-      const ContactOutput<D> out = evaluate_contact(in, pp, params.contact, hist[i], dt);
-      Acc& a = acc[i];
-      a.f += out.force;
-      a.torque += out.torque_i;
-      w.force -= out.force;
-      ++w.contacts;
-      ++wall_contacts;
-      tl.elastic += out.elastic_energy;
-      max_ratio = std::max(max_ratio, in.delta / in.r_i);
-
-      // Heat: conduction into the wall by its thermal condition, then the dissipation shares.
-      if (w.thermal == WallThermal::fixed_temperature) {
-        const double q = out.conductance * (hi.temperature - w.temperature);
-        a.heat_rate -= q;
-        a.conductance_sum += out.conductance;
-        wall_h[i] = out.conductance;
-      } else if (w.thermal == WallThermal::heat_flux) {
-        const double q = w.heat_flux * wall_contact_area(hi.r, in.delta);
-        a.heat_rate += q;
-        wall_q[i] = q;
-      }
-      book(a, pp.heat_share_i, out.slip_heat + out.rolling_work, out.damping_work,
-           out.stiffness_work);
+      wall_contact_scalar(k, i, in, dt, acc[i], tl, wall_heat, wall_contacts, max_ratio);
     }
     w.heat += wall_heat;
   });
