@@ -5,10 +5,12 @@
 // pair loop's.
 #include <benchmark/benchmark.h>
 
+#include <memory>
 #include <vector>
 
 #include "tdem/contact/hertz_mindlin.hpp"
 #include "tdem/core/rng.hpp"
+#include "tdem/sim/pair_chunk.hpp"
 
 namespace {
 
@@ -76,7 +78,69 @@ void evaluate_contacts(benchmark::State& state) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
 }
 
+/// The vectorised law of the pair kernel (tdem::evaluate_slots) alone: one chunk's inputs,
+/// evaluated over `slots` list slots of history columns (64: all in L1; 2^17: the history
+/// streams from memory as in the reference benchmark). Every pair touches.
+template <int D>
+void evaluate_chunks(benchmark::State& state) {
+  const auto n_slots = static_cast<std::size_t>(state.range(0));
+  tdem::Rng rng(7);
+  auto blk = std::make_unique<tdem::PairBlock<D>>();
+  constexpr int N = tdem::kPairChunk;
+  for (int l = 0; l < N; ++l) {
+    const double ri = 0.5e-3 * rng.uniform(0.8, 1.2), rj = 0.5e-3 * rng.uniform(0.8, 1.2);
+    tdem::Vec<D> dir;
+    for (int a = 0; a < D; ++a) dir[a] = rng.uniform(-1.0, 1.0);
+    dir = dir / tdem::norm(dir);
+    const double dist = ri + rj - 1e-6 * rng.uniform(0.1, 2.0);
+    for (int a = 0; a < D; ++a) {
+      blk->d[a][l] = dist * dir[a];
+      blk->v_rel[a][l] = rng.uniform(-0.5, 0.5);
+    }
+    for (int s = 0; s < tdem::kSpinComponents<D>; ++s)
+      blk->w_lever[s][l] = rng.uniform(-0.05, 0.05);
+    blk->r_i[l] = ri;
+    blk->r_j[l] = rj;
+    blk->m_num[l] = 4e-12;
+    blk->m_den[l] = 4e-6;
+    blk->touching[l] = 1.0;
+    blk->temperature_drop[l] = rng.uniform(-10.0, 10.0);
+  }
+  tdem::ContactHistoryColumns<D> history;
+  history.assign_empty(n_slots);
+  std::vector<double> conductance(n_slots, 0.0);
+  tdem::PairSlots<D> slots{};
+  for (int a = 0; a < D; ++a) {
+    slots.xi[a] = history.xi[a].data();
+    slots.td[a] = history.tangential_damping[a].data();
+  }
+  slots.st = history.stiffness.data();
+  slots.nd = history.normal_damping.data();
+  slots.conductance = conductance.data();
+  tdem::PairParams pair;
+  pair.e_star = 1.1e11;
+  pair.g_star = 4.3e10;
+  pair.beta = -0.215;  // e = 0.5
+  pair.friction = 0.3;
+  pair.conductivity = 80.0;
+  const auto params = tdem::PairChunkParams::of(pair, tdem::ContactOptions{});
+  const double dt = 1e-7;
+  for (auto _ : state) {
+    for (std::size_t k0 = 0; k0 < n_slots; k0 += N)
+      tdem::evaluate_slots<D, false>(slots, static_cast<std::uint32_t>(k0), N, params, 1.0, 0.0, dt,
+                                     *blk);
+    benchmark::DoNotOptimize(blk->force[0][0]);
+  }
+  state.counters["ns_per_contact"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * n_slots),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+}
+
 }  // namespace
+
+// args: list slots (multiple of 64)
+BENCHMARK(evaluate_chunks<3>)->Arg(64)->Arg(1 << 17);
+BENCHMARK(evaluate_chunks<2>)->Arg(64)->Arg(1 << 17);
 
 // args: contacts in the pool, friction on (1) / off (0)
 BENCHMARK(evaluate_contacts<3>)->Args({1 << 14, 1})->Args({1 << 14, 0})->Args({1 << 20, 1});

@@ -180,6 +180,12 @@ TEST_F(Resume, DamagedCheckpointsAreRefusedWithAClearMessage) {
   std::string version = good;
   version[8] = 99;  // the format version follows the 8 magic bytes
   expect_refused(version, "format version 99");
+  // a checkpoint of the previous format (before the walls' data per candidate slot)
+  const std::uint32_t previous = tdem::io::kCheckpointVersion - 1;
+  version[8] = static_cast<char>(previous);
+  expect_refused(version, "format version " + std::to_string(previous) +
+                              ", this tdem reads version " +
+                              std::to_string(tdem::io::kCheckpointVersion));
 }
 
 TEST_F(Resume, AFailedCheckpointWriteStopsWithFourAndKeepsTheLastGoodOne) {

@@ -1,10 +1,13 @@
 // The step with 1 and with several OpenMP threads: the same run to round-off (positions,
 // velocities, temperatures, the ledger), and a given thread count reproducible bit for bit;
-// the vectorised pair kernel against the scalar reference loop, to round-off.
+// the vectorised pair kernel against the scalar reference loop, to round-off; a wall's
+// contact history kept with its particle when the wall's candidate list is rebuilt.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "tdem/sim/simulation.hpp"
 #include "tdem/validation/scenes.hpp"
@@ -169,6 +172,81 @@ TEST(Threading, WallContactBeyondTheCentreTakesTheScalarLaw) {
     EXPECT_EQ(vec[d], ref[d]);  // the same scalar law on the same input
   }
   EXPECT_GT(vec[2], 0.0);  // pushed back up
+}
+
+}  // namespace
+
+namespace {
+
+// Two spheres slide on a plane floor (tangential spring and dashpot history with the wall)
+// while, to the side and out of reach, three spheres near the floor fly up and out of its
+// candidate list and a fourth comes down into it, so the list is rebuilt many times and the
+// sliders' slots move (3 -> 0 -> 1 for the first). Each rebuild carries a slider's history
+// to its new slot: the sliders see the same forces, step by step, as in a run of the two
+// alone (whose list is never rebuilt), with either wall kernel.
+TEST(Threading, WallHistoryFollowsItsParticleAcrossCandidateRebuilds) {
+  const double r = 1e-3, skin = 1e-4;
+  auto scene = [&](bool movers, bool reference) {
+    Simulation<3> sim;
+    sim.materials.add(validation::make_material("iron", 1e8, 0.29, 7800, 0.5, 0.3));
+    sim.materials.finalize(DampingModel::calibrated);
+    auto add = [&](double x, double z, Vec3 v) {
+      const std::size_t p = sim.particles.add(Vec3{{x, 0.0, z}}, r, 0);
+      sim.particles.v[p] = v;
+    };
+    if (movers) {
+      // within R + skin of the floor (candidates), leaving at 5 m/s
+      for (int m = 0; m < 3; ++m) add(5e-3 * m, r + 0.5 * skin, Vec3{{0, 0, 5.0}});
+      add(15e-3, r + 1.8 * skin, Vec3{{0, 0, -2.0}});  // arriving (touches after ~450 steps)
+    }
+    add(20e-3, r - 1e-7, Vec3{{2e-4, 1e-4, -0.01}});  // the sliders, overlapping by 0.1 um
+    add(25e-3, r - 1e-7, Vec3{{-1e-4, 2e-4, -0.01}});
+    Wall<3> floor;
+    floor.point = Vec3{};
+    floor.normal = Vec3{{0, 0, 1}};
+    sim.walls.push_back(floor);
+    sim.params.dt = 2e-7;
+    sim.params.gravity = Vec3{{0, 0, -9.81}};
+    sim.params.skin = skin;
+    sim.params.reference_pair_kernel = reference;
+    sim.setup();
+    return sim;
+  };
+  for (bool reference : {false, true}) {
+    Simulation<3> full = scene(true, reference), alone = scene(false, reference);
+    const std::size_t first = 4;  // the first slider in `full` (0 in `alone`)
+    std::vector<long> slots_seen;
+    for (int step = 0; step < 400; ++step) {
+      full.step();
+      alone.step();
+      const auto& c = full.wall_candidates(0);
+      const auto at = std::find(c.begin(), c.end(), first);
+      ASSERT_NE(at, c.end()) << step;
+      const long slot = at - c.begin();
+      if (slots_seen.empty() || slots_seen.back() != slot) slots_seen.push_back(slot);
+      ASSERT_EQ(full.walls[0].contacts, 2) << step;  // only the sliders touch
+      for (std::size_t s = 0; s < 2; ++s) {
+        const std::size_t i = first + s;
+        const Vec3 f = full.particles.f[i], fa = alone.particles.f[s];
+        const Vec3 t = full.particles.torque[i], ta = alone.particles.torque[s];
+        const double f_scale = norm(fa), t_scale = norm(ta);
+        ASSERT_GT(t_scale, 0.0) << step;  // the tangential force acts
+        for (int d = 0; d < 3; ++d) {
+          ASSERT_NEAR(f[d], fa[d], 1e-12 * f_scale) << "step " << step << " slider " << s;
+          ASSERT_NEAR(t[d], ta[d], 1e-12 * t_scale) << "step " << step << " slider " << s;
+        }
+      }
+    }
+    EXPECT_EQ(alone.neighbor_list().builds(), 1);  // (setup's)
+    EXPECT_GE(full.neighbor_list().builds(), 6);
+    // the dashpot and spring terms of the history book the same dissipation
+    const EnergyLedger lf = full.ledger(), la = alone.ledger();
+    const double lost = la.dissipated + la.friction_heat + la.damping_heat;
+    EXPECT_GT(lost, 0.0);
+    EXPECT_NEAR(lf.dissipated + lf.friction_heat + lf.damping_heat, lost, 1e-9 * lost);
+    EXPECT_NEAR(lf.mindlin_work, la.mindlin_work, 1e-9 * lost);
+    EXPECT_EQ(slots_seen, (std::vector<long>{3, 0, 1}));  // the movers left, then one came
+  }
 }
 
 }  // namespace

@@ -10,8 +10,9 @@
 
 namespace tdem::io {
 
-/// Format version of the payload; a checkpoint of another version is refused.
-constexpr std::uint32_t kCheckpointVersion = 2;  // 2: contact history stored as columns
+/// Format version of the payload; a checkpoint of another version is refused (2: contact
+/// history stored as columns).
+constexpr std::uint32_t kCheckpointVersion = 3;  // 3: wall contact data per candidate slot
 
 /// FNV-1a 64-bit hash of bytes.
 std::uint64_t fnv1a64(const void* data, std::size_t size);

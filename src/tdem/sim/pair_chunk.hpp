@@ -76,6 +76,20 @@ struct alignas(64) PairBlock {
   // material constants per pair (used when the particles have several materials)
   alignas(64) double e2[N], g8[N], c_n[N], c_t[N], friction_coefficient[N];
   alignas(64) double conductance_factor[N], heat_share_i[N];
+  // the geometry, from the law's first loop to its second (PairLane's fields)
+  alignas(64) double n[D][N];     ///< [-]
+  alignas(64) double delta[N];    ///< [m]
+  alignas(64) double a_c[N];      ///< [m]
+  alignas(64) double sqrt_am[N];  ///< [sqrt(m kg)]
+  // the normal force and the spring's terms, from the second loop to the third
+  alignas(64) double v_t[D][N];                      ///< [m/s]
+  alignas(64) double f_n[N], f_elastic[N], f_nd[N];  ///< [N]
+  alignas(64) double damping_normal[N];              ///< [J]
+  alignas(64) double spring_old_v[N];                ///< [W]
+  alignas(64) double spring_energy_old[N];           ///< [J]
+  alignas(64) double damping_old_v[N];               ///< [W]
+  alignas(64) double release_damping[N];             ///< [J]
+  alignas(64) double release_stiffness[N];           ///< [J]
   // results
   alignas(64) double force[D][N];     ///< force on i [N] (on j: minus that)
   alignas(64) double torque_i[S][N];  ///< [N m]
@@ -123,10 +137,24 @@ struct PairLane {
   double stiffness;              ///< s_t [N/m]
   double tangential_damping[D];  ///< [N]
   double normal_damping;         ///< [N]
+  // the geometry (pair_lane_geometry), which the law (pair_lane_law) starts from
+  double n[D];     ///< unit normal from i to j [-]
+  double delta;    ///< overlap [m]
+  double a_c;      ///< contact radius sqrt(R* delta) [m]
+  double sqrt_am;  ///< sqrt(a_c m*) [sqrt(m kg)]
+  // the normal force and the stretched spring (pair_lane_spring), which the Coulomb cut-back
+  // (pair_lane_friction) starts from; the stretched spring is in xi
+  double v_t[D];             ///< tangential velocity of the contact points [m/s]
+  double f_n;                ///< normal force (repulsive > 0) [N]
+  double f_elastic;          ///< its elastic part [N]
+  double f_nd;               ///< its damping part [N]
+  double damping_normal;     ///< normal dashpot work over the step [J]
+  double spring_old_v;       ///< f_s,old . v_t [W]
+  double spring_energy_old;  ///< [J]
+  double damping_old_v;      ///< f_td,old . v_t [W]
   // results
   double force[D];        ///< force on i [N]
   double lever[S];        ///< n x f_t [N]: torque on i is R_i lever, on j R_j lever
-  double delta;           ///< overlap [m]
   double conductance;     ///< H [W/K]
   double elastic;         ///< stored elastic energy [J]
   double slip_heat;       ///< [J]
@@ -138,38 +166,47 @@ struct PairLane {
   double release_stiffness;  ///< [J]
 };
 
-/// The contact law of one pair (the body of the vector loops: no branch, every lane
-/// computes the same arithmetic). Advances the history by dt [s]. kWall: j is a wall
-/// (r_j = 0, m* = m_num / m_den, R* = R_i).
+/// The first part of the contact law of one pair: the normal, the overlap, the contact
+/// radius and the damping's sqrt(a m*), from d, the radii and the masses (the root of the
+/// law's chain of square roots and divisions). kWall: j is a wall (r_j = 0, m* = m_num /
+/// m_den, R* = R_i). The pair kernel runs it as its own vector loop over the chunk, so that
+/// the out-of-order core overlaps several lanes' latencies (pair_chunk.hpp: evaluate_slots).
 template <int D, bool kWall = false>
-[[gnu::always_inline]] inline void evaluate_pair_lane(PairLane<D>& c, const PairChunkParams& pp,
-                                                      double dt) {
-  // guards the divisions of lanes whose result is not selected (smallest normal double)
-  constexpr double kTiny = std::numeric_limits<double>::min();
-  double d[D], v[D], xi[D], n[D];
-  for (int a = 0; a < D; ++a) {
-    d[a] = c.d[a];
-    v[a] = c.v_rel[a];
-    xi[a] = c.xi[a];
-  }
+[[gnu::always_inline]] inline void pair_lane_geometry(PairLane<D>& c) {
   double dist2 = 0.0;
-  for (int a = 0; a < D; ++a) dist2 += d[a] * d[a];
+  for (int a = 0; a < D; ++a) dist2 += c.d[a] * c.d[a];
   const double dist = std::sqrt(dist2);
   const double ri = c.r_i, rj = c.r_j, r_sum = ri + rj, m_den = c.m_den;
   // one division for 1/d, R* = R_i R_j / (R_i + R_j) and m* = m_num / m_den
   const double inv = 1.0 / (dist * r_sum * m_den);
   const double inv_dist = r_sum * m_den * inv;
-  for (int a = 0; a < D; ++a) n[a] = d[a] * inv_dist;
+  for (int a = 0; a < D; ++a) c.n[a] = c.d[a] * inv_dist;
   const double delta = r_sum - dist;
   // (a wall: r_j = 0 and R* = R_i)
   const double r_eff = kWall ? ri : ri * rj * (dist * m_den) * inv;
   const double m_eff = c.m_num * (dist * r_sum) * inv;
+  c.delta = delta;
+  c.a_c = std::sqrt(r_eff * delta);
+  c.sqrt_am = std::sqrt(c.a_c * m_eff);
+}
 
-  const double e2 = pp.e2, g8 = pp.g8, c_n = pp.c_n, c_t = pp.c_t, mu = pp.friction;
-  const double a_c = std::sqrt(r_eff * delta);  // contact radius [m]
-  const double s_n = e2 * a_c, s_t = g8 * a_c;
-  const double sqrt_am = std::sqrt(a_c * m_eff);
-  const double gamma_n = c_n * sqrt_am, gamma_t = c_t * sqrt_am;
+/// The second part of the contact law of one pair (the body of the vector loops: no branch,
+/// every lane computes the same arithmetic), from pair_lane_geometry's results: the normal
+/// force, the tangential velocity, and the spring rotated into the tangent plane and
+/// stretched over dt [s] (into c.xi), with the previous step's spring and dashpot terms.
+template <int D>
+[[gnu::always_inline]] inline void pair_lane_spring(PairLane<D>& c, const PairChunkParams& pp,
+                                                    double dt) {
+  // guards the divisions of lanes whose result is not selected (smallest normal double)
+  constexpr double kTiny = std::numeric_limits<double>::min();
+  double v[D], xi[D], n[D];
+  for (int a = 0; a < D; ++a) {
+    v[a] = c.v_rel[a];
+    xi[a] = c.xi[a];
+    n[a] = c.n[a];
+  }
+  const double delta = c.delta;
+  const double s_n = pp.e2 * c.a_c, gamma_n = pp.c_n * c.sqrt_am;
 
   // normal
   double delta_dot = 0.0;
@@ -179,7 +216,10 @@ template <int D, bool kWall = false>
   const double f_n = std::max(f_n_raw, 0.0);
   const double f_nd = f_n - f_elastic;
   const double nd_old = c.normal_damping;
-  double damping = 0.5 * (nd_old + f_nd) * delta_dot * dt;
+  c.f_n = f_n;
+  c.f_elastic = f_elastic;
+  c.f_nd = f_nd;
+  c.damping_normal = 0.5 * (nd_old + f_nd) * delta_dot * dt;
 
   // tangential velocity of the contact points: v_rel + w_lever x n, less its normal part
   double v_c[D];
@@ -209,6 +249,9 @@ template <int D, bool kWall = false>
   double spring_old_v = 0.0;  // f_s,old . v_t with f_s,old = -s_t,old xi_old
   for (int a = 0; a < D; ++a) spring_old_v += (-st_old * xi[a]) * v_t[a];
   const double spring_energy_old = 0.5 * st_old * xi_len2_old;
+  c.spring_old_v = spring_old_v;
+  c.spring_energy_old = spring_energy_old;
+  c.damping_old_v = td_old_v;
   // release_contact's booking, should the pair be apart
   c.release_damping = 0.5 * nd_old * delta_dot * dt - 0.5 * td_old_v * dt;
   c.release_stiffness = -0.5 * spring_old_v * dt + spring_energy_old;
@@ -217,10 +260,28 @@ template <int D, bool kWall = false>
   for (int a = 0; a < D; ++a) len2 += xi[a] * xi[a];
   // (len2 = 0: the projected spring is zero and stays zero; no branch in the loop)
   const double rot = std::sqrt(xi_len2_old / std::max(len2, kTiny));
-  for (int a = 0; a < D; ++a) xi[a] = xi[a] * rot + v_t[a] * dt;
+  for (int a = 0; a < D; ++a) {
+    c.xi[a] = xi[a] * rot + v_t[a] * dt;
+    c.v_t[a] = v_t[a];
+  }
+}
 
-  // Coulomb: gross slip cuts the spring back; in stick spring + dashpot is capped
-  const double f_max = mu * f_n, f_max2 = f_max * f_max;
+/// The last part of the contact law of one pair, from pair_lane_spring's results: the
+/// Coulomb cut-back (gross slip cuts the spring back; in stick spring + dashpot is capped),
+/// the forces, the new history and the energies of the step [s].
+template <int D>
+[[gnu::always_inline]] inline void pair_lane_friction(PairLane<D>& c, const PairChunkParams& pp,
+                                                      double dt) {
+  constexpr double kTiny = std::numeric_limits<double>::min();
+  double xi[D], v_t[D], n[D];
+  for (int a = 0; a < D; ++a) {
+    xi[a] = c.xi[a];
+    v_t[a] = c.v_t[a];
+    n[a] = c.n[a];
+  }
+  const double s_t = pp.g8 * c.a_c, gamma_t = pp.c_t * c.sqrt_am;
+  const double f_n = c.f_n;
+  const double f_max = pp.friction * f_n, f_max2 = f_max * f_max;
   double fs[D], ft[D];
   double fs2 = 0.0, ft2 = 0.0;
   for (int a = 0; a < D; ++a) {
@@ -252,9 +313,9 @@ template <int D, bool kWall = false>
     sp_v += fs[a] * v_t[a];
   }
   const double spring_energy = 0.5 * s_t * xi_len2;
-  damping -= 0.5 * (td_old_v + td_v) * dt;
+  const double damping = c.damping_normal - 0.5 * (c.damping_old_v + td_v) * dt;
   const double spring_excess =
-      -0.5 * (spring_old_v + sp_v) * dt - (spring_energy - spring_energy_old);
+      -0.5 * (c.spring_old_v + sp_v) * dt - (spring_energy - c.spring_energy_old);
 
   // results and the new history
   for (int a = 0; a < D; ++a) {
@@ -270,13 +331,21 @@ template <int D, bool kWall = false>
     c.lever[0] = n[0] * ft[1] - n[1] * ft[0];
   }
   c.stiffness = s_t;
-  c.normal_damping = f_nd;
-  c.delta = delta;
-  c.conductance = pp.conductance_factor * a_c;
-  c.elastic = 0.4 * f_elastic * delta + spring_energy;
+  c.normal_damping = c.f_nd;
+  c.conductance = pp.conductance_factor * c.a_c;
+  c.elastic = 0.4 * c.f_elastic * c.delta + spring_energy;
   c.slip_heat = slide * spring_excess;
   c.stiffness_work = stick * spring_excess;
   c.damping_work = damping;
+}
+
+/// The contact law of one pair: pair_lane_geometry, pair_lane_spring, pair_lane_friction.
+template <int D, bool kWall = false>
+[[gnu::always_inline]] inline void evaluate_pair_lane(PairLane<D>& c, const PairChunkParams& pp,
+                                                      double dt) {
+  pair_lane_geometry<D, kWall>(c);
+  pair_lane_spring<D>(c, pp, dt);
+  pair_lane_friction<D>(c, pp, dt);
 }
 
 /// The list's arrays that the vector loop reads and writes, for one force evaluation.
@@ -316,28 +385,88 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   double* __restrict h_nd = slots.nd + k0;
   double* __restrict conductance = slots.conductance + k0;
   const PairChunkParams cp = uniform;
+  // Two loops: the geometry (three square roots and a division in one chain), then the rest
+  // of the law. Each loop is short enough for the core to overlap several vectors' latencies.
+#pragma omp simd
+  for (int l = 0; l < count; ++l) {
+    PairLane<D> c;
+    double dist2 = 0.0;
+    for (int a = 0; a < D; ++a) {
+      c.d[a] = blk.d[a][l];
+      dist2 += c.d[a] * c.d[a];
+    }
+    c.r_i = blk.r_i[l];
+    c.r_j = blk.r_j[l];
+    c.m_num = blk.m_num[l];
+    c.m_den = blk.m_den[l];
+    if constexpr (!kWall) {  // (the walls' kernel passes touching candidates only)
+      const double r_sum = c.r_i + c.r_j;
+      blk.touching[l] = dist2 < r_sum * r_sum ? 1.0 : 0.0;
+    }
+    pair_lane_geometry<D, kWall>(c);
+    for (int a = 0; a < D; ++a) blk.n[a][l] = c.n[a];
+    blk.delta[l] = c.delta;
+    blk.a_c[l] = c.a_c;
+    blk.sqrt_am[l] = c.sqrt_am;
+  }
   // (no simd reduction clause: GCC 12 then leaves the loop scalar; the scatter sums)
 #pragma omp simd
   for (int l = 0; l < count; ++l) {
     PairLane<D> c;
     for (int a = 0; a < D; ++a) {
-      c.d[a] = blk.d[a][l];
+      c.n[a] = blk.n[a][l];
       c.v_rel[a] = blk.v_rel[a][l];
       c.xi[a] = h_xi[a][l];
       c.tangential_damping[a] = h_td[a][l];
     }
     for (int s = 0; s < S; ++s) c.w_lever[s] = blk.w_lever[s][l];
-    const double r_i = blk.r_i[l], r_j = blk.r_j[l];
-    const bool touch = blk.touching[l] != 0.0;
-    c.r_i = r_i;
-    c.r_j = r_j;
-    c.m_num = blk.m_num[l];
-    c.m_den = blk.m_den[l];
+    c.delta = blk.delta[l];
+    c.a_c = blk.a_c[l];
+    c.sqrt_am = blk.sqrt_am[l];
     c.stiffness = h_st[l];
     c.normal_damping = h_nd[l];
     PairChunkParams q = cp;
     if constexpr (kPerPair) q = blk.params(l);
-    evaluate_pair_lane<D, kWall>(c, q, dt);
+    pair_lane_spring<D>(c, q, dt);
+    for (int a = 0; a < D; ++a) {
+      h_xi[a][l] = c.xi[a];  // stretched; the third loop cuts it back
+      blk.v_t[a][l] = c.v_t[a];
+    }
+    blk.f_n[l] = c.f_n;
+    blk.f_elastic[l] = c.f_elastic;
+    blk.f_nd[l] = c.f_nd;
+    blk.damping_normal[l] = c.damping_normal;
+    blk.spring_old_v[l] = c.spring_old_v;
+    blk.spring_energy_old[l] = c.spring_energy_old;
+    blk.damping_old_v[l] = c.damping_old_v;
+    blk.release_damping[l] = c.release_damping;
+    blk.release_stiffness[l] = c.release_stiffness;
+  }
+#pragma omp simd
+  for (int l = 0; l < count; ++l) {
+    PairLane<D> c;
+    for (int a = 0; a < D; ++a) {
+      c.n[a] = blk.n[a][l];
+      c.xi[a] = h_xi[a][l];
+      c.v_t[a] = blk.v_t[a][l];
+    }
+    const double r_i = blk.r_i[l], r_j = blk.r_j[l];
+    const bool touch = blk.touching[l] != 0.0;
+    c.delta = blk.delta[l];
+    c.a_c = blk.a_c[l];
+    c.sqrt_am = blk.sqrt_am[l];
+    c.f_n = blk.f_n[l];
+    c.f_elastic = blk.f_elastic[l];
+    c.f_nd = blk.f_nd[l];
+    c.damping_normal = blk.damping_normal[l];
+    c.spring_old_v = blk.spring_old_v[l];
+    c.spring_energy_old = blk.spring_energy_old[l];
+    c.damping_old_v = blk.damping_old_v[l];
+    c.release_damping = blk.release_damping[l];
+    c.release_stiffness = blk.release_stiffness[l];
+    PairChunkParams q = cp;
+    if constexpr (kPerPair) q = blk.params(l);
+    pair_lane_friction<D>(c, q, dt);
     const double share_i = q.heat_share_i;
     const double r_min = kWall || r_i < r_j ? r_i : r_j;
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -45,9 +46,13 @@ void Simulation<D>::setup() {
   if (params.skin <= 0.0) params.skin = n > 0 ? 0.25 * r_sum / static_cast<double>(n) : 0.0;
   m_list.set_skin(params.skin);
   m_list.build(p.x, p.radius);
-  m_wall_history.assign(walls.size(), std::vector<ContactHistory<D>>(n));
-  m_wall_conductance.assign(walls.size(), std::vector<double>(n, 0.0));
-  m_wall_flux.assign(walls.size(), std::vector<double>(n, 0.0));
+  // the walls' candidates (and their per-slot history, conductance and flux) start empty:
+  // compute_forces builds them
+  m_wall_candidates.clear();
+  m_wall_history.clear();
+  m_wall_conductance.clear();
+  m_wall_flux.clear();
+  m_wall_builds = -1;
   m_wall_force_old.assign(walls.size(), Vec<D>{});
   m_t0 = p.temperature;
 
@@ -82,6 +87,7 @@ void Simulation<D>::rescale_radii(double factor) {
 
 template <int D>
 void Simulation<D>::clear_wall_history() {
+  // (the candidates stay; the next rebuild drops those that are far and have no history)
   for (auto& h : m_wall_history) std::fill(h.begin(), h.end(), ContactHistory<D>{});
 }
 
@@ -148,19 +154,59 @@ void Simulation<D>::build_wall_candidates() {
   // rebuild test) and each wall by at most skin/2 (wall_candidates_valid).
   const auto& p = particles;
   const std::size_t n = p.size();
+  const std::size_t n_walls = walls.size();
   const double skin = m_list.skin();
-  m_wall_candidates.resize(walls.size());
-  m_wall_point_build.resize(walls.size());
-  for (std::size_t k = 0; k < walls.size(); ++k) {
+  // every per-wall vector follows walls (a wall added since the last build starts without
+  // candidates)
+  m_wall_candidates.resize(n_walls);
+  m_wall_history.resize(n_walls);
+  m_wall_conductance.resize(n_walls);
+  m_wall_flux.resize(n_walls);
+  m_wall_point_build.resize(n_walls);
+  m_wall_force_old.resize(n_walls);
+  std::vector<std::uint32_t> near, fresh;  // (swapped with the walls' lists: reused)
+  std::vector<ContactHistory<D>> carried;
+  for (std::size_t k = 0; k < n_walls; ++k) {
     const Wall<D>& w = walls[k];
-    auto& c = m_wall_candidates[k];
-    c.clear();
+    auto& old = m_wall_candidates[k];
+    auto& hist = m_wall_history[k];
+    // the particles within R + skin of the wall (the only N-sized work), ascending
+    near.clear();
     for (std::size_t i = 0; i < n; ++i)
-      if (!(w.clearance(p.x[i]) - p.radius[i] >= skin) || m_wall_history[k][i].active())
-        c.push_back(static_cast<std::uint32_t>(i));
+      if (!(w.clearance(p.x[i]) - p.radius[i] >= skin))
+        near.push_back(static_cast<std::uint32_t>(i));
+    // merged with the old list (ascending; ids beyond the particles, after a change of the
+    // particles, are dropped): a particle of both keeps its history in its new slot, one
+    // only of the old list stays while its history is open, one only new starts empty
+    const auto old_end =
+        old.begin() + static_cast<std::ptrdiff_t>(std::min(old.size(), hist.size()));
+    const auto n_old = static_cast<std::size_t>(
+        std::lower_bound(old.begin(), old_end, n,
+                         [](std::uint32_t id, std::size_t bound) { return id < bound; }) -
+        old.begin());
+    fresh.clear();
+    carried.clear();
+    std::size_t a = 0, b = 0;  // next of near, next of old
+    while (a < near.size() || b < n_old) {
+      if (b == n_old || (a < near.size() && near[a] < old[b])) {
+        fresh.push_back(near[a++]);
+        carried.push_back(ContactHistory<D>{});
+      } else if (a == near.size() || old[b] < near[a]) {
+        if (hist[b].active()) {
+          fresh.push_back(old[b]);
+          carried.push_back(hist[b]);
+        }
+        ++b;
+      } else {  // in both
+        fresh.push_back(near[a++]);
+        carried.push_back(hist[b++]);
+      }
+    }
+    old.swap(fresh);
+    hist.swap(carried);
+    m_wall_conductance[k].assign(old.size(), 0.0);
+    m_wall_flux[k].assign(old.size(), 0.0);
     m_wall_point_build[k] = w.point;
-    std::fill(m_wall_conductance[k].begin(), m_wall_conductance[k].end(), 0.0);
-    std::fill(m_wall_flux[k].begin(), m_wall_flux[k].end(), 0.0);
   }
   m_wall_builds = m_list.builds();
 }
@@ -280,14 +326,18 @@ void Simulation<D>::update_temperatures(double dt_thermal) {
     for (std::size_t k = 0; k < walls.size(); ++k) {
       Wall<D>& w = walls[k];
       double heat = 0.0;
+      // over the wall's candidate slots (particle c[s]), in ascending particle order
+      const std::uint32_t* c = m_wall_candidates[k].data();
       const double* wall_h = m_wall_conductance[k].data();
       const double* wall_q = m_wall_flux[k].data();
+      const auto n_slots = static_cast<long>(m_wall_candidates[k].size());
       if (w.thermal == WallThermal::fixed_temperature) {
 #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(+ : heat)
-        for (long i = 0; i < ln; ++i) heat += h * wall_h[i] * (p.temperature[i] - w.temperature);
+        for (long s = 0; s < n_slots; ++s)
+          heat += h * wall_h[s] * (p.temperature[c[s]] - w.temperature);
       } else if (w.thermal == WallThermal::heat_flux) {
 #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(+ : heat)
-        for (long i = 0; i < ln; ++i) heat -= h * wall_q[i];
+        for (long s = 0; s < n_slots; ++s) heat -= h * wall_q[s];
       }
       w.heat += heat;
     }
@@ -324,11 +374,14 @@ void Simulation<D>::conduction_rates_from_graph() {
   }
   for (std::size_t k = 0; k < walls.size(); ++k) {
     const Wall<D>& w = walls[k];
+    const auto& c = m_wall_candidates[k];  // slot s: particle c[s]
     if (w.thermal == WallThermal::fixed_temperature) {
-      for (std::size_t i = 0; i < n; ++i)
-        p.heat_rate[i] -= m_wall_conductance[k][i] * (p.temperature[i] - w.temperature);
+      const auto& g = m_wall_conductance[k];
+      for (std::size_t s = 0; s < c.size(); ++s)
+        p.heat_rate[c[s]] -= g[s] * (p.temperature[c[s]] - w.temperature);
     } else if (w.thermal == WallThermal::heat_flux) {
-      for (std::size_t i = 0; i < n; ++i) p.heat_rate[i] += m_wall_flux[k][i];
+      const auto& q = m_wall_flux[k];
+      for (std::size_t s = 0; s < c.size(); ++s) p.heat_rate[c[s]] += q[s];
     }
   }
 }
@@ -378,15 +431,19 @@ ConductanceGraph Simulation<D>::conductance_graph() const {
       g.neighbors[fill[j]] = static_cast<std::uint32_t>(i);
       g.conductance[fill[j]++] = h[k];
     }
-  for (std::size_t k = 0; k < walls.size(); ++k) {
+  // wall contacts, over each wall's candidate slots (particle c[s]); none before setup
+  for (std::size_t k = 0; k < std::min(walls.size(), m_wall_candidates.size()); ++k) {
     const Wall<D>& w = walls[k];
-    for (std::size_t i = 0; i < n; ++i) {
-      if (w.thermal == WallThermal::fixed_temperature) {
-        g.boundary_conductance[i] += m_wall_conductance[k][i];
-        g.boundary_heat[i] += m_wall_conductance[k][i] * w.temperature;
-      } else if (w.thermal == WallThermal::heat_flux) {
-        g.source[i] += m_wall_flux[k][i];
+    const auto& c = m_wall_candidates[k];
+    if (w.thermal == WallThermal::fixed_temperature) {
+      const auto& hk = m_wall_conductance[k];
+      for (std::size_t s = 0; s < c.size(); ++s) {
+        g.boundary_conductance[c[s]] += hk[s];
+        g.boundary_heat[c[s]] += hk[s] * w.temperature;
       }
+    } else if (w.thermal == WallThermal::heat_flux) {
+      const auto& qk = m_wall_flux[k];
+      for (std::size_t s = 0; s < c.size(); ++s) g.source[c[s]] += qk[s];
     }
   }
   return g;

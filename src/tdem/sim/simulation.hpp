@@ -49,6 +49,11 @@ class Simulation {
   long thermal_substeps() const { return m_thermal_substeps; }
   const ContactStats& stats() const { return m_stats; }
   const NeighborList<D>& neighbor_list() const { return m_list; }
+  /// Wall k's candidate particles of the last force evaluation (ascending ids; rebuilt with
+  /// the neighbour list): the wall's contact data of slot s belongs to particle [s].
+  const std::vector<std::uint32_t>& wall_candidates(std::size_t k) const {
+    return m_wall_candidates[k];
+  }
 
   /// The ledger now (state accounts computed from the current state).
   EnergyLedger ledger() const;
@@ -99,8 +104,8 @@ class Simulation {
   /// (OMP_NUM_THREADS), but 1 below 4,096 particles.
   int thread_count() const;
 
-  /// Resets the tangential history of particle i with every wall (used by tests and
-  /// generators that place particles by hand).
+  /// Resets the contact history of every particle with every wall (every candidate slot;
+  /// used by tests and generators that place particles by hand).
   void clear_wall_history();
 
   /// Visits every member that persists from step to step, particles, walls and the
@@ -145,7 +150,9 @@ class Simulation {
   double wall_contact_area(double r, double delta) const;
   void update_temperatures(double dt_thermal);
   /// Per-wall candidate lists: every particle that may touch the wall before the next
-  /// neighbour-list rebuild (clearance < R + skin), plus any with open wall history.
+  /// neighbour-list rebuild (clearance < R + skin), plus any with open wall history. The
+  /// old and new lists (both ascending) are merged so that each particle's history moves
+  /// from its old slot to its new one; conductances and fluxes start at zero.
   void build_wall_candidates();
   bool wall_candidates_valid() const;
   /// Sums the threads' accumulators into the particles (one thread: and zeroes them for the
@@ -199,15 +206,16 @@ class Simulation {
     double max_overlap_ratio = 0.0;
     long contacts = 0;
   };
-  /// Releases the open contact of particle i with wall k (unit normal n): books its damping
-  /// and stiffness work and the heat.
-  void wall_release(std::size_t k, std::uint32_t i, const Vec<D>& n, double dt, Acc& a, Tally& tl,
-                    double& wall_heat);
-  /// One touching contact of particle i with wall k (in: overlap and normal) through
-  /// evaluate_contact, into a, tl, the wall and the counts (the reference kernel, and the
-  /// vector kernel for a centre on or beyond the wall surface).
-  void wall_contact_scalar(std::size_t k, std::uint32_t i, ContactInput<D> in, double dt, Acc& a,
-                           Tally& tl, double& wall_heat, long& contacts, double& max_ratio);
+  /// Releases the open contact of particle i (candidate slot s) with wall k (unit normal n):
+  /// books its damping and stiffness work and the heat.
+  void wall_release(std::size_t k, std::uint32_t s, std::uint32_t i, const Vec<D>& n, double dt,
+                    Acc& a, Tally& tl, double& wall_heat);
+  /// One touching contact of particle i (candidate slot s) with wall k (in: overlap and
+  /// normal) through evaluate_contact, into a, tl, the wall and the counts (the reference
+  /// kernel, and the vector kernel for a centre on or beyond the wall surface).
+  void wall_contact_scalar(std::size_t k, std::uint32_t s, std::uint32_t i, ContactInput<D> in,
+                           double dt, Acc& a, Tally& tl, double& wall_heat, long& contacts,
+                           double& max_ratio);
 
   NeighborList<D> m_list;
   std::vector<Hot> m_hot;
@@ -219,24 +227,34 @@ class Simulation {
   std::vector<Tally> m_tally;             // per thread
   std::vector<PairBlock<D>> m_blocks;     // per thread: the vectorised kernel's results
   std::vector<std::uint32_t> m_pair_row;  // row (particle i) of each list slot
-  /// A thread's buffers of the walls' vector kernel: one chunk's histories and particles.
+  /// A thread's buffers of the walls' vector kernel: one chunk's histories, and per lane the
+  /// particle and its candidate slot.
   struct WallScratch {
     ContactHistoryColumns<D> history;
     std::vector<double> conductance;
     std::uint32_t particle[kPairChunk];
+    std::uint32_t slot[kPairChunk];
   };
   std::vector<WallScratch> m_wall_scratch;    // per thread
   std::vector<PairChunkParams> m_pair_table;  // per material pair (a * n + b)
   std::vector<std::uint32_t> m_row_split;     // rows of thread t: [split[t], split[t+1])
   long m_split_builds = -1;
-  std::vector<std::vector<std::uint32_t>> m_wall_candidates;  // per wall, ascending
+  /// Per wall, the candidate particles (ascending ids); slot s of wall k is particle
+  /// m_wall_candidates[k][s], and the three per-slot arrays below have the list's length.
+  std::vector<std::vector<std::uint32_t>> m_wall_candidates;
   std::vector<Vec<D>> m_wall_point_build;  // wall points when the candidates were built
   long m_wall_builds = -1;                 // list builds when the candidates were built
   bool m_any_fixed_motion = false;         // some particle is held (set by pack_records)
   int m_single_material = -1;              // the one material of all particles, or -1
-  std::vector<std::vector<ContactHistory<D>>> m_wall_history;  // per wall, per particle
-  std::vector<std::vector<double>> m_wall_conductance;         // per wall, per particle [W/K]
-  std::vector<std::vector<double>> m_wall_flux;                // per wall, per particle inflow [W]
+  /// Per wall, per candidate slot: the contact history with the wall (ξ [m], s_t [N/m],
+  /// dashpot forces [N]), carried to the new slot when the candidates are rebuilt.
+  std::vector<std::vector<ContactHistory<D>>> m_wall_history;
+  /// Per wall, per candidate slot: the conductance to a fixed-temperature wall of the last
+  /// evaluation [W/K] (0 apart).
+  std::vector<std::vector<double>> m_wall_conductance;
+  /// Per wall, per candidate slot: the heat inflow from a heat-flux wall of the last
+  /// evaluation [W] (0 apart).
+  std::vector<std::vector<double>> m_wall_flux;
   std::vector<Vec<D>> m_wall_force_old;  // wall forces of the previous step [N]
   /// min_i m_i c_i / sum_j H_ij of the last evaluation (computed in the reduction) [s]
   double m_thermal_limit = std::numeric_limits<double>::infinity();

@@ -50,15 +50,10 @@ void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBl
       const int l = static_cast<int>(k - k0);
       const std::uint32_t j = partners[k];
       const PairParticle<D>& hj = hot[j];
-      double dist2 = 0.0;
       for (int a = 0; a < D; ++a) {
-        const double d = hj.x[a] - hi.x[a];
-        blk->d[a][l] = d;
+        blk->d[a][l] = hj.x[a] - hi.x[a];
         blk->v_rel[a][l] = hi.v[a] - hj.v[a];
-        dist2 += d * d;
       }
-      const double r_sum = hi.r + hj.r;
-      blk->touching[l] = dist2 < r_sum * r_sum ? 1.0 : 0.0;
       blk->r_i[l] = hi.r;
       blk->r_j[l] = hj.r;
       const Spin<D> w_lever = hi.r * hi.w + hj.r * hj.w;

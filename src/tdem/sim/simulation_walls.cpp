@@ -3,7 +3,8 @@
 // through the pair kernel's vector law (pair_chunk.hpp, with the wall as a partner of radius
 // 0: R* = R_i, m* = m_i); with it, or with params.reference_pair_kernel, the scalar loop over
 // evaluate_contact (wall_kernel_reference), the reference the vector path is tested against
-// (tests/unit/test_threading.cpp).
+// (tests/unit/test_threading.cpp). A wall's contact history, conductance and flux are kept
+// per candidate slot s (particle m_wall_candidates[k][s]), so both loops walk them in order.
 #include <omp.h>
 
 #include <algorithm>
@@ -52,11 +53,11 @@ double Simulation<D>::wall_contact_area(double r, double delta) const {
 }
 
 template <int D>
-void Simulation<D>::wall_release(std::size_t k, std::uint32_t i, const Vec<D>& n, double dt, Acc& a,
-                                 Tally& tl, double& wall_heat) {
+void Simulation<D>::wall_release(std::size_t k, std::uint32_t s, std::uint32_t i, const Vec<D>& n,
+                                 double dt, Acc& a, Tally& tl, double& wall_heat) {
   const Wall<D>& w = walls[k];
   double damping = 0.0, stiffness = 0.0;
-  release_contact(wall_kinematics(m_hot[i], w, n), m_wall_history[k][i], dt, damping, stiffness);
+  release_contact(wall_kinematics(m_hot[i], w, n), m_wall_history[k][s], dt, damping, stiffness);
   const double share = materials.pair(particles.material[i], w.material).heat_share_i;
   const double heat = params.damping_heat ? damping : 0.0;
   a.heat_pending += share * heat;
@@ -66,9 +67,9 @@ void Simulation<D>::wall_release(std::size_t k, std::uint32_t i, const Vec<D>& n
 }
 
 template <int D>
-void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t i, ContactInput<D> in,
-                                        double dt, Acc& a, Tally& tl, double& wall_heat,
-                                        long& contacts, double& max_ratio) {
+void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t s, std::uint32_t i,
+                                        ContactInput<D> in, double dt, Acc& a, Tally& tl,
+                                        double& wall_heat, long& contacts, double& max_ratio) {
   const auto& p = particles;
   Wall<D>& w = walls[k];
   const Hot& hi = m_hot[i];
@@ -81,7 +82,7 @@ void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t i, ContactI
   in.w_j = Spin<D>{};
   in.i_eff = p.fixed_motion(i) ? 0.0 : p.inertia[i];
   const PairParams& pp = materials.pair(p.material[i], w.material);
-  const ContactOutput<D> out = evaluate_contact(in, pp, params.contact, m_wall_history[k][i], dt);
+  const ContactOutput<D> out = evaluate_contact(in, pp, params.contact, m_wall_history[k][s], dt);
   a.f += out.force;
   a.torque += out.torque_i;
   w.force -= out.force;
@@ -95,11 +96,11 @@ void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t i, ContactI
     const double q = out.conductance * (hi.temperature - w.temperature);
     a.heat_rate -= q;
     a.conductance_sum += out.conductance;
-    m_wall_conductance[k][i] = out.conductance;
+    m_wall_conductance[k][s] = out.conductance;
   } else if (w.thermal == WallThermal::heat_flux) {
     const double q = w.heat_flux * wall_contact_area(hi.r, in.delta);
     a.heat_rate += q;
-    m_wall_flux[k][i] = q;
+    m_wall_flux[k][s] = q;
   }
   const double friction = out.slip_heat + out.rolling_work;
   const double heat =
@@ -136,19 +137,20 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
     slots.conductance = scratch.conductance.data();
 
     Wall<D>& w = walls[k];
-    auto& hist = m_wall_history[k];
-    auto& wall_h = m_wall_conductance[k];
-    auto& wall_q = m_wall_flux[k];
-    double wall_heat = 0.0;
     const auto& candidates = m_wall_candidates[k];
+    // per candidate slot s (particle candidates[s])
+    ContactHistory<D>* hist = m_wall_history[k].data();
+    double* wall_h = m_wall_conductance[k].data();
+    double* wall_q = m_wall_flux[k].data();
+    double wall_heat = 0.0;
     int count = 0;
 
     // the chunk's touching candidates through the vector law, then into the particles
     auto flush = [&] {
       evaluate_slots<D, true, true>(slots, 0, count, PairChunkParams{}, fh, dh, dt, blk);
       for (int l = 0; l < count; ++l) {
-        const std::uint32_t i = scratch.particle[l];
-        hist[i] = scratch.history.get(l);
+        const std::uint32_t i = scratch.particle[l], s = scratch.slot[l];
+        hist[s] = scratch.history.get(l);
         Acc& a = acc[i];
         Vec<D> f;
         for (int d = 0; d < D; ++d) f[d] = blk.force[d][l];
@@ -173,32 +175,34 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
           const double g = blk.conductance[l];
           a.heat_rate -= blk.heat_flow[l];  // g (T_i - T_wall)
           a.conductance_sum += g;
-          wall_h[i] = g;
+          wall_h[s] = g;
         } else if (w.thermal == WallThermal::heat_flux) {
           const double r = m_hot[i].r;
           const double q = w.heat_flux * wall_contact_area(r, blk.overlap_ratio[l] * r);
           a.heat_rate += q;
-          wall_q[i] = q;
+          wall_q[s] = q;
         }
       }
       count = 0;
     };
 
-    for (const std::uint32_t i : candidates) {
+    const auto n_slots = static_cast<std::uint32_t>(candidates.size());
+    for (std::uint32_t s = 0; s < n_slots; ++s) {
+      const std::uint32_t i = candidates[s];
       const Hot& hi = m_hot[i];
-      wall_h[i] = 0.0;
-      wall_q[i] = 0.0;
+      wall_h[s] = 0.0;
+      wall_q[s] = 0.0;
       double delta = 0.0;
       Vec<D> n{};
       if (!w.touch(hi.x, hi.r, delta, n)) {
-        if (hist[i].active()) wall_release(k, i, n, dt, acc[i], tl, wall_heat);
+        if (hist[s].active()) wall_release(k, s, i, n, dt, acc[i], tl, wall_heat);
         continue;
       }
       if (!(delta < hi.r)) {  // centre on or beyond the surface: no d = n (R - delta)
         ContactInput<D> in;
         in.delta = delta;
         in.n = n;
-        wall_contact_scalar(k, i, in, dt, acc[i], tl, wall_heat, wall_contacts, max_ratio);
+        wall_contact_scalar(k, s, i, in, dt, acc[i], tl, wall_heat, wall_contacts, max_ratio);
         continue;
       }
       // the wall as a partner of radius 0 at the contact point: d = n (R - delta)
@@ -219,8 +223,9 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
       blk.touching[l] = 1.0;
       blk.temperature_drop[l] = hi.temperature - w.temperature;
       blk.set_params(l, table[p.material[i] * n_mat + w.material]);
-      scratch.history.set(l, hist[i]);
+      scratch.history.set(l, hist[s]);
       scratch.particle[l] = i;
+      scratch.slot[l] = s;
       if (++count == kPairChunk) flush();
     }
     if (count > 0) flush();
@@ -232,20 +237,24 @@ template <int D>
 void Simulation<D>::wall_kernel_reference(double dt) {
   for_each_wall([&](long k, int, Acc* acc, Tally& tl, long& wall_contacts, double& max_ratio) {
     Wall<D>& w = walls[k];
-    auto& hist = m_wall_history[k];
-    auto& wall_h = m_wall_conductance[k];
-    auto& wall_q = m_wall_flux[k];
+    const auto& candidates = m_wall_candidates[k];
+    // per candidate slot s (particle candidates[s])
+    const ContactHistory<D>* hist = m_wall_history[k].data();
+    double* wall_h = m_wall_conductance[k].data();
+    double* wall_q = m_wall_flux[k].data();
     double wall_heat = 0.0;
-    for (const std::uint32_t i : m_wall_candidates[k]) {
+    const auto n_slots = static_cast<std::uint32_t>(candidates.size());
+    for (std::uint32_t s = 0; s < n_slots; ++s) {
+      const std::uint32_t i = candidates[s];
       const Hot& hi = m_hot[i];
       ContactInput<D> in;
-      wall_h[i] = 0.0;
-      wall_q[i] = 0.0;
+      wall_h[s] = 0.0;
+      wall_q[s] = 0.0;
       if (!w.touch(hi.x, hi.r, in.delta, in.n)) {
-        if (hist[i].active()) wall_release(k, i, in.n, dt, acc[i], tl, wall_heat);
+        if (hist[s].active()) wall_release(k, s, i, in.n, dt, acc[i], tl, wall_heat);
         continue;
       }
-      wall_contact_scalar(k, i, in, dt, acc[i], tl, wall_heat, wall_contacts, max_ratio);
+      wall_contact_scalar(k, s, i, in, dt, acc[i], tl, wall_heat, wall_contacts, max_ratio);
     }
     w.heat += wall_heat;
   });
