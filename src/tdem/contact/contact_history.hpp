@@ -8,8 +8,10 @@
 // that step, f_s = -s_t xi and E_s = s_t |xi|^2 / 2 (the same arithmetic that produced them).
 #include <array>
 #include <cstddef>
+#include <span>
 #include <vector>
 
+#include "tdem/core/aligned_allocator.hpp"
 #include "tdem/core/vec.hpp"
 
 namespace tdem {
@@ -29,59 +31,77 @@ struct ContactHistory {
   bool active() const { return normal_damping != 0.0 || xi != Vec<D>{}; }
 };
 
-/// The histories of a neighbour list's pairs as columns, one array per component and pair
-/// slot k, so that the pair kernel loads and stores them as vectors over consecutive slots
-/// (src/tdem/sim/simulation_pairs.cpp). Same fields as ContactHistory.
+/// The histories of a neighbour list's pairs as columns, one per component, over the pair
+/// slots k, so that the pair kernel loads and stores them as vectors over consecutive slots
+/// (src/tdem/sim/pair_chunk.hpp), and beside them each slot's conductance of the last force
+/// evaluation [W/K] (0 when apart), which the thermal update and the conductance graph read.
+/// Same fields as ContactHistory.
+///
+/// The columns share one buffer, aligned on a cache line, and are staggered: column c starts
+/// c cache lines past a multiple of 4 KiB from the first, so that the kernel's 2D + 3 streams fall
+/// into different L1 sets and their loads and stores are not 4 KiB apart (aliased), which cost ~10
+/// % of the law.
 template <int D>
-struct ContactHistoryColumns {
-  std::array<std::vector<double>, D> xi;                  ///< [m]
-  std::vector<double> stiffness;                          ///< [N/m]
-  std::array<std::vector<double>, D> tangential_damping;  ///< [N]
-  std::vector<double> normal_damping;                     ///< [N]
+class ContactHistoryColumns {
+ public:
+  static constexpr int kColumns = 2 * D + 3;  // xi, stiffness, damping, normal, conductance
 
-  std::size_t size() const { return stiffness.size(); }
-  /// n slots, every one without history.
+  std::size_t size() const { return m_size; }
+  /// n slots, every one without history and with zero conductance.
   void assign_empty(std::size_t n) {
-    for (int a = 0; a < D; ++a) {
-      xi[a].assign(n, 0.0);
-      tangential_damping[a].assign(n, 0.0);
-    }
-    stiffness.assign(n, 0.0);
-    normal_damping.assign(n, 0.0);
+    m_size = n;
+    // a stride of 4 KiB-multiples plus one cache line (8 doubles)
+    m_stride = n == 0 ? 0 : (n + 511) / 512 * 512 + 8;
+    m_data.assign(m_stride * kColumns, 0.0);
   }
+
+  double* xi(int a) { return column(a); }  ///< [m]
+  const double* xi(int a) const { return column(a); }
+  double* stiffness() { return column(D); }  ///< [N/m]
+  const double* stiffness() const { return column(D); }
+  double* tangential_damping(int a) { return column(D + 1 + a); }  ///< [N]
+  const double* tangential_damping(int a) const { return column(D + 1 + a); }
+  double* normal_damping() { return column(2 * D + 1); }  ///< [N]
+  const double* normal_damping() const { return column(2 * D + 1); }
+  std::span<double> conductance() { return {column(2 * D + 2), m_size}; }  ///< [W/K]
+  std::span<const double> conductance() const { return {column(2 * D + 2), m_size}; }
+
   ContactHistory<D> get(std::size_t k) const {
     ContactHistory<D> h;
     for (int a = 0; a < D; ++a) {
-      h.xi[a] = xi[a][k];
-      h.tangential_damping[a] = tangential_damping[a][k];
+      h.xi[a] = xi(a)[k];
+      h.tangential_damping[a] = tangential_damping(a)[k];
     }
-    h.stiffness = stiffness[k];
-    h.normal_damping = normal_damping[k];
+    h.stiffness = stiffness()[k];
+    h.normal_damping = normal_damping()[k];
     return h;
   }
   void set(std::size_t k, const ContactHistory<D>& h) {
     for (int a = 0; a < D; ++a) {
-      xi[a][k] = h.xi[a];
-      tangential_damping[a][k] = h.tangential_damping[a];
+      xi(a)[k] = h.xi[a];
+      tangential_damping(a)[k] = h.tangential_damping[a];
     }
-    stiffness[k] = h.stiffness;
-    normal_damping[k] = h.normal_damping;
+    stiffness()[k] = h.stiffness;
+    normal_damping()[k] = h.normal_damping;
   }
   bool active(std::size_t k) const { return get(k).active(); }
-  /// Slot `to` of this takes slot `from` of `other`.
+  /// Slot `to` of this takes slot `from` of `other`, conductance included.
   void copy_slot(std::size_t to, const ContactHistoryColumns& other, std::size_t from) {
-    for (int a = 0; a < D; ++a) {
-      xi[a][to] = other.xi[a][from];
-      tangential_damping[a][to] = other.tangential_damping[a][from];
-    }
-    stiffness[to] = other.stiffness[from];
-    normal_damping[to] = other.normal_damping[from];
+    for (int c = 0; c < kColumns; ++c) column(c)[to] = other.column(c)[from];
   }
 
   template <class Archive>
   void persist(Archive& ar) {
-    ar(xi, stiffness, tangential_damping, normal_damping);
+    ar(m_size, m_stride, m_data);
   }
+
+ private:
+  double* column(int c) { return m_data.data() + c * m_stride; }
+  const double* column(int c) const { return m_data.data() + c * m_stride; }
+
+  std::size_t m_size = 0;
+  std::size_t m_stride = 0;                              // doubles from one column to the next
+  std::vector<double, AlignedAllocator<double>> m_data;  // kColumns columns of m_stride doubles
 };
 
 }  // namespace tdem

@@ -26,7 +26,6 @@ void NeighborList<D>::build(const std::vector<Vec<D>>& x, const std::vector<doub
     m_offsets = m_new_offsets;
     m_partners.clear();
     m_history.assign_empty(0);
-    m_conductance.clear();
     m_x_build.clear();
     m_r_build.clear();
     return;
@@ -122,7 +121,6 @@ void NeighborList<D>::build(const std::vector<Vec<D>>& x, const std::vector<doub
 
   // Carry the history over: rows of old and new list are both sorted by partner.
   m_new_history.assign_empty(m_new_partners.size());
-  std::vector<double> new_conductance(m_new_partners.size(), 0.0);
   if (m_offsets.size() == n + 1) {
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t a = m_offsets[i], a_end = m_offsets[i + 1];
@@ -130,7 +128,6 @@ void NeighborList<D>::build(const std::vector<Vec<D>>& x, const std::vector<doub
         while (a < a_end && m_partners[a] < m_new_partners[b]) ++a;
         if (a < a_end && m_partners[a] == m_new_partners[b]) {
           m_new_history.copy_slot(b, m_history, a);
-          new_conductance[b] = m_conductance[a];
         }
       }
     }
@@ -138,7 +135,6 @@ void NeighborList<D>::build(const std::vector<Vec<D>>& x, const std::vector<doub
   m_offsets.swap(m_new_offsets);
   m_partners.swap(m_new_partners);
   std::swap(m_history, m_new_history);
-  m_conductance.swap(new_conductance);
   m_x_build = x;
   m_r_build = r;
 }

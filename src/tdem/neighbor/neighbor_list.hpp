@@ -4,6 +4,7 @@
 // list and is carried to the new list at every rebuild by partner index.
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "tdem/contact/contact_history.hpp"
@@ -46,15 +47,16 @@ class NeighborList {
   /// in contact.
   ContactHistoryColumns<D>& history() { return m_history; }
   const ContactHistoryColumns<D>& history() const { return m_history; }
-  /// Conductance per listed pair from the last force evaluation [W/K]; 0 when apart.
-  std::vector<double>& conductance() { return m_conductance; }
-  const std::vector<double>& conductance() const { return m_conductance; }
+  /// Conductance per listed pair from the last force evaluation [W/K]; 0 when apart (a
+  /// column of history(), carried with it).
+  std::span<double> conductance() { return m_history.conductance(); }
+  std::span<const double> conductance() const { return m_history.conductance(); }
 
   /// Visits every member that persists from step to step (checkpoints,
   /// src/tdem/io/checkpoint.*): a member added here must be added to this list.
   template <class Archive>
   void persist(Archive& ar) {
-    ar(m_skin, m_builds, m_offsets, m_partners, m_history, m_conductance, m_x_build, m_r_build);
+    ar(m_skin, m_builds, m_offsets, m_partners, m_history, m_x_build, m_r_build);
   }
 
  private:
@@ -62,10 +64,9 @@ class NeighborList {
   long m_builds = 0;
   std::vector<std::uint32_t> m_offsets;   // CSR row starts, size N + 1
   std::vector<std::uint32_t> m_partners;  // partner index j > i
-  ContactHistoryColumns<D> m_history;
-  std::vector<double> m_conductance;
-  std::vector<Vec<D>> m_x_build;  // positions at the last build
-  std::vector<double> m_r_build;  // radii at the last build
+  ContactHistoryColumns<D> m_history;     // and the conductances
+  std::vector<Vec<D>> m_x_build;          // positions at the last build
+  std::vector<double> m_r_build;          // radii at the last build
   // scratch reused between builds (no allocation in steady state)
   std::vector<std::uint32_t> m_cell_start, m_cell_items, m_new_offsets, m_new_partners;
   ContactHistoryColumns<D> m_new_history;

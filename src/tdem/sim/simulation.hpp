@@ -230,8 +230,7 @@ class Simulation {
   /// A thread's buffers of the walls' vector kernel: one chunk's histories, and per lane the
   /// particle and its candidate slot.
   struct WallScratch {
-    ContactHistoryColumns<D> history;
-    std::vector<double> conductance;
+    ContactHistoryColumns<D> history;  // and the conductances
     std::uint32_t particle[kPairChunk];
     std::uint32_t slot[kPairChunk];
   };

@@ -125,16 +125,15 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
   for_each_wall([&](long k, int t, Acc* acc, Tally& tl, long& wall_contacts, double& max_ratio) {
     PairBlock<D>& blk = m_blocks[t];
     WallScratch& scratch = m_wall_scratch[t];
-    scratch.history.assign_empty(kPairChunk);
-    scratch.conductance.assign(kPairChunk, 0.0);
+    if (scratch.history.size() != kPairChunk) scratch.history.assign_empty(kPairChunk);
     PairSlots<D> slots{};
     for (int a = 0; a < D; ++a) {
-      slots.xi[a] = scratch.history.xi[a].data();
-      slots.td[a] = scratch.history.tangential_damping[a].data();
+      slots.xi[a] = scratch.history.xi(a);
+      slots.td[a] = scratch.history.tangential_damping(a);
     }
-    slots.st = scratch.history.stiffness.data();
-    slots.nd = scratch.history.normal_damping.data();
-    slots.conductance = scratch.conductance.data();
+    slots.st = scratch.history.stiffness();
+    slots.nd = scratch.history.normal_damping();
+    slots.conductance = scratch.history.conductance().data();
 
     Wall<D>& w = walls[k];
     const auto& candidates = m_wall_candidates[k];
