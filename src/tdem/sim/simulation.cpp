@@ -80,6 +80,7 @@ void Simulation<D>::rescale_radii(double factor) {
     p.inertia[i] *= f3 * factor * factor;
     p.heat_capacity[i] *= f3;
   }
+  m_capacity_builds = -1;  // the thermal limit's bound follows the heat capacities
   if (m_list.needs_rebuild(p.x, p.radius)) m_list.build(p.x, p.radius);
   compute_forces(0.0);
   m_initial_energy = ledger().total();
@@ -209,6 +210,59 @@ void Simulation<D>::build_wall_candidates() {
     m_wall_point_build[k] = w.point;
   }
   m_wall_builds = m_list.builds();
+  ++m_candidate_builds;
+}
+
+template <int D>
+void Simulation<D>::count_conducting_slots() {
+  // n_i: the list slots of i (as row or partner) and its candidacies with fixed-temperature
+  // walls, the contacts that may conduct until the next rebuild
+  const auto& p = particles;
+  const std::size_t n = p.size();
+  std::vector<std::uint32_t>& count = m_slot_count;
+  count.assign(n, 0);
+  const auto& offsets = m_list.offsets();
+  const auto& partners = m_list.partners();
+  for (std::size_t i = 0; i < n && i + 1 < offsets.size(); ++i) {
+    count[i] += offsets[i + 1] - offsets[i];
+    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) ++count[partners[k]];
+  }
+  for (std::size_t k = 0; k < walls.size() && k < m_wall_candidates.size(); ++k)
+    if (walls[k].thermal == WallThermal::fixed_temperature)
+      for (const std::uint32_t i : m_wall_candidates[k]) ++count[i];
+  double c_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i)
+    if (count[i] > 0) c_min = std::min(c_min, p.heat_capacity[i] / count[i]);
+  m_capacity_per_slot = c_min;
+  m_capacity_builds = m_list.builds();
+  m_capacity_candidates = m_candidate_builds;
+}
+
+template <int D>
+double Simulation<D>::thermal_step_limit() const {
+  if (m_limit_evaluation == m_evaluations) return m_limit_cache;
+  const auto& p = particles;
+  const std::size_t n = p.size();
+  std::vector<double>& sum = m_limit_sums;
+  sum.assign(n, 0.0);
+  const auto& offsets = m_list.offsets();
+  const auto& partners = m_list.partners();
+  const auto h = m_list.conductance();
+  for (std::size_t i = 0; i < n && i + 1 < offsets.size(); ++i)
+    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+      sum[i] += h[k];
+      sum[partners[k]] += h[k];
+    }
+  for (std::size_t k = 0; k < walls.size() && k < m_wall_candidates.size(); ++k)
+    if (walls[k].thermal == WallThermal::fixed_temperature)
+      for (std::size_t s = 0; s < m_wall_candidates[k].size(); ++s)
+        sum[m_wall_candidates[k][s]] += m_wall_conductance[k][s];
+  double limit = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i)
+    if (sum[i] > 0.0) limit = std::min(limit, p.heat_capacity[i] / sum[i]);
+  m_limit_cache = limit;
+  m_limit_evaluation = m_evaluations;
+  return limit;
 }
 
 template <int D>
@@ -246,6 +300,9 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
   // setup and outside re-evaluations (dt 0) may follow hand-made moves: rebuild the walls'
   // candidates then; in the step they follow the list.
   if (dt_history == 0.0 || !wall_candidates_valid()) build_wall_candidates();
+  if (m_capacity_builds != m_list.builds() || m_capacity_candidates != m_candidate_builds)
+    count_conducting_slots();
+  ++m_evaluations;
   // the vector kernels' constants per material pair (a * n + b), particles and walls alike
   const int n_mat = materials.size();
   m_pair_table.resize(static_cast<std::size_t>(n_mat) * n_mat);
@@ -264,8 +321,7 @@ void Simulation<D>::reduce_accumulators(int nt, double kick_dt) {
   const long n = static_cast<long>(p.size());
   const Vec<D> g = params.gravity;
   const std::uint8_t* flags = p.flags.data();
-  double limit = std::numeric_limits<double>::infinity();
-#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(min : limit)
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
   for (long i = 0; i < n; ++i) {
     Acc s = m_acc[0][i];
     if (nt == 1) m_acc[0][i] = Acc{};  // (several threads zero their own in the kernels)
@@ -274,16 +330,16 @@ void Simulation<D>::reduce_accumulators(int nt, double kick_dt) {
     p.torque[i] = s.torque;
     p.heat_rate[i] = s.heat_rate;
     p.heat_pending[i] += s.heat_pending;
-    if (s.conductance_sum > 0.0) limit = std::min(limit, p.heat_capacity[i] / s.conductance_sum);
     if (kick_dt > 0.0 && !(flags[i] & kFixedMotion)) {  // the step's second half-kick
       p.v[i] += (kick_dt / p.mass[i]) * p.f[i];
       p.w[i] += (kick_dt / p.inertia[i]) * p.torque[i];
     }
   }
-  m_thermal_limit = limit;
   m_acc_zero = nt == 1;
   double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
+  m_conductance_max = 0.0;
   for (const Tally& tl : m_tally) {
+    m_conductance_max = std::max(m_conductance_max, tl.max_conductance);
     elastic += tl.elastic;
     friction += tl.friction;
     damping += tl.damping;
@@ -306,7 +362,9 @@ template <int D>
 void Simulation<D>::update_temperatures(double dt_thermal) {
   auto& p = particles;
   const std::size_t n = p.size();
-  const double limit = m_thermal_limit;
+  // a step within the bound needs no pass over the contacts for the exact limit
+  const double bound = thermal_step_bound();
+  const double limit = dt_thermal <= bound ? bound : thermal_step_limit();
   int substeps = 1;
   if (dt_thermal > limit) {
     if (!params.thermal_substep)

@@ -63,8 +63,17 @@ class Simulation {
   double closure_error() const { return ledger().total() - m_initial_energy; }
 
   /// Explicit thermal stability limit min_i m_i c_i / sum_j H_ij from the last force
-  /// evaluation [s]; +inf when nothing conducts.
-  double thermal_step_limit() const { return m_thermal_limit; }
+  /// evaluation [s]; +inf when nothing conducts. Computed on demand from the contacts'
+  /// conductances (one pass over the list), once per evaluation.
+  double thermal_step_limit() const;
+  /// A lower bound of thermal_step_limit() that costs nothing: min_i m_i c_i / n_i over the
+  /// particles' conducting list slots n_i, divided by the largest conductance of the last
+  /// evaluation [s]; +inf when nothing conducts. A thermal step within it is stable without
+  /// the pass over the contacts.
+  double thermal_step_bound() const {
+    return m_conductance_max > 0.0 ? m_capacity_per_slot / m_conductance_max
+                                   : std::numeric_limits<double>::infinity();
+  }
 
   /// The contact network of the last force evaluation as a conductance graph (for the
   /// relaxation stage and the effective-conductivity tool). Wall contacts become reservoir
@@ -116,10 +125,12 @@ class Simulation {
   void persist(Archive& ar) {
     ar(particles, walls, m_list, m_wall_candidates, m_wall_point_build, m_wall_builds,
        m_any_fixed_motion, m_single_material, m_wall_history, m_wall_conductance, m_wall_flux,
-       m_wall_force_old, m_thermal_limit, m_t0, m_datum, m_time, m_steps, m_thermal_substeps,
+       m_wall_force_old, m_conductance_max, m_t0, m_datum, m_time, m_steps, m_thermal_substeps,
        m_initial_energy, m_dissipated, m_friction_heat, m_damping_heat, m_mindlin_work,
        m_external_wall_heat, m_heat_thermostats, m_elastic, m_stats);
-    m_split_builds = -1;  // the thread split follows the restored list
+    m_split_builds = -1;     // the thread split follows the restored list
+    m_capacity_builds = -1;  // and so does the thermal limit's bound
+    m_limit_evaluation = -1;
   }
 
  private:
@@ -154,6 +165,8 @@ class Simulation {
   /// old and new lists (both ascending) are merged so that each particle's history moves
   /// from its old slot to its new one; conductances and fluxes start at zero.
   void build_wall_candidates();
+  /// m_capacity_per_slot from the list and the wall candidates.
+  void count_conducting_slots();
   bool wall_candidates_valid() const;
   /// Sums the threads' accumulators into the particles (one thread: and zeroes them for the
   /// next evaluation); kick_dt > 0: the step's second half-kick by kick_dt [s] in the same
@@ -186,17 +199,15 @@ class Simulation {
     return in;
   }
   /// What a force evaluation adds to a particle (one buffer per thread).
-  struct Acc {
+  struct alignas(D == 3 ? 64 : 8) Acc {  // (one cache line in 3D)
     Vec<D> f;
     Spin<D> torque;
     double heat_rate;
-    double conductance_sum;
     double heat_pending;
     void add(const Acc& b) {
       f += b.f;
       torque += b.torque;
       heat_rate += b.heat_rate;
-      conductance_sum += b.conductance_sum;
       heat_pending += b.heat_pending;
     }
   };
@@ -204,6 +215,7 @@ class Simulation {
   struct alignas(64) Tally {
     double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
     double max_overlap_ratio = 0.0;
+    double max_conductance = 0.0;  // [W/K]
     long contacts = 0;
   };
   /// Releases the open contact of particle i (candidate slot s) with wall k (unit normal n):
@@ -243,6 +255,7 @@ class Simulation {
   std::vector<std::vector<std::uint32_t>> m_wall_candidates;
   std::vector<Vec<D>> m_wall_point_build;  // wall points when the candidates were built
   long m_wall_builds = -1;                 // list builds when the candidates were built
+  long m_candidate_builds = 0;             // builds of the wall candidates (not persisted)
   bool m_any_fixed_motion = false;         // some particle is held (set by pack_records)
   int m_single_material = -1;              // the one material of all particles, or -1
   /// Per wall, per candidate slot: the contact history with the wall (ξ [m], s_t [N/m],
@@ -256,9 +269,20 @@ class Simulation {
   std::vector<std::vector<double>> m_wall_flux;
   std::vector<Vec<D>> m_wall_force_old;  // wall forces of the previous step [N]
   /// min_i m_i c_i / sum_j H_ij of the last evaluation (computed in the reduction) [s]
-  double m_thermal_limit = std::numeric_limits<double>::infinity();
-  std::vector<double> m_t0;  // initial temperatures [K]
-  Vec<D> m_datum{};          // gravitational datum [m]
+  double m_conductance_max = 0.0;  // the largest contact conductance of the last evaluation [W/K]
+  /// min_i m_i c_i / n_i over the particles with n_i > 0 conducting slots (list pairs and
+  /// fixed-temperature walls' candidacies) [J/K]: with m_conductance_max a lower bound of
+  /// the thermal limit that needs no pass over the contacts
+  double m_capacity_per_slot = std::numeric_limits<double>::infinity();
+  long m_capacity_builds = -1;               // list builds when m_capacity_per_slot was computed
+  long m_capacity_candidates = -1;           // and m_candidate_builds
+  long m_evaluations = 0;                    // force evaluations (stamps the cached thermal limit)
+  mutable long m_limit_evaluation = -1;      // the evaluation m_limit_cache belongs to
+  mutable double m_limit_cache = 0.0;        // [s]
+  mutable std::vector<double> m_limit_sums;  // scratch: sum_j H_ij per particle [W/K]
+  std::vector<std::uint32_t> m_slot_count;   // scratch: n_i
+  std::vector<double> m_t0;                  // initial temperatures [K]
+  Vec<D> m_datum{};                          // gravitational datum [m]
   double m_time = 0.0;
   long m_steps = 0;
   long m_thermal_substeps = 0;

@@ -82,6 +82,7 @@ struct BlockSums {
   double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;  // [J]
   double touching = 0.0;                                                 // touching pairs
   double overlap_ratio = 0.0;  // the largest delta / min(R_i, R_j)
+  double conductance = 0.0;    // the largest conductance [W/K]
 };
 
 /// The third pass: the block's results into the thread's accumulators. Row i's sums stay in
@@ -99,9 +100,9 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   BlockSums t = sums;
   {  // the block's sums (a vectorised reduction)
     double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0, touching = 0.0;
-    double ratio = t.overlap_ratio;
+    double ratio = t.overlap_ratio, conductance = t.conductance;
 #pragma omp simd reduction(+ : elastic, friction, damping, stiffness, touching) \
-    reduction(max : ratio)
+    reduction(max : ratio, conductance)
     for (int l = 0; l < count; ++l) {
       elastic += blk.elastic[l];
       friction += blk.friction[l];
@@ -109,6 +110,7 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
       stiffness += blk.stiffness[l];
       touching += blk.touching[l];
       ratio = std::max(ratio, blk.overlap_ratio[l]);
+      conductance = std::max(conductance, blk.conductance[l]);
     }
     t.elastic += elastic;
     t.friction += friction;
@@ -116,6 +118,7 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     t.stiffness += stiffness;
     t.touching += touching;
     t.overlap_ratio = ratio;
+    t.conductance = conductance;
   }
   const std::uint32_t* __restrict offsets = slots.offsets;
   const std::uint32_t k_end = k0 + count;
@@ -144,8 +147,6 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
       }
       ai.heat_rate -= blk.heat_flow[l];
       aj.heat_rate += blk.heat_flow[l];
-      ai.conductance_sum += blk.conductance[l];
-      aj.conductance_sum += blk.conductance[l];
       ai.heat_pending += blk.heat_i[l];
       aj.heat_pending += blk.heat_j[l];
     }
@@ -282,6 +283,7 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
       tl.stiffness = sums.stiffness;
       tl.contacts = static_cast<long>(sums.touching);
       tl.max_overlap_ratio = sums.overlap_ratio;
+      tl.max_conductance = sums.conductance;
       m_tally[part] = tl;
     }
   }
@@ -387,8 +389,7 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
           ai.heat_rate -= q;
           aj.heat_rate += q;
           conductance[k] = out.conductance;
-          ai.conductance_sum += out.conductance;
-          aj.conductance_sum += out.conductance;
+          tl.max_conductance = std::max(tl.max_conductance, out.conductance);
           tl.elastic += out.elastic_energy;
           book(ai, aj, pp.heat_share_i, out.slip_heat + out.rolling_work, out.damping_work,
                out.stiffness_work);

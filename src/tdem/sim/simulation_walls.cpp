@@ -95,7 +95,7 @@ void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t s, std::uin
   if (w.thermal == WallThermal::fixed_temperature) {
     const double q = out.conductance * (hi.temperature - w.temperature);
     a.heat_rate -= q;
-    a.conductance_sum += out.conductance;
+    tl.max_conductance = std::max(tl.max_conductance, out.conductance);
     m_wall_conductance[k][s] = out.conductance;
   } else if (w.thermal == WallThermal::heat_flux) {
     const double q = w.heat_flux * wall_contact_area(hi.r, in.delta);
@@ -173,7 +173,7 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
         if (w.thermal == WallThermal::fixed_temperature) {
           const double g = blk.conductance[l];
           a.heat_rate -= blk.heat_flow[l];  // g (T_i - T_wall)
-          a.conductance_sum += g;
+          tl.max_conductance = std::max(tl.max_conductance, g);
           wall_h[s] = g;
         } else if (w.thermal == WallThermal::heat_flux) {
           const double r = m_hot[i].r;
