@@ -214,6 +214,26 @@ void Simulation<D>::build_wall_candidates() {
 }
 
 template <int D>
+void Simulation<D>::build_wall_entries() {
+  // each particle's wall slots, walls ascending (the reduction adds them in this order)
+  const std::size_t n = particles.size();
+  m_wall_entry_offsets.assign(n + 1, 0);
+  for (const auto& c : m_wall_candidates)
+    for (const std::uint32_t i : c) ++m_wall_entry_offsets[i + 1];
+  for (std::size_t i = 0; i < n; ++i) m_wall_entry_offsets[i + 1] += m_wall_entry_offsets[i];
+  m_wall_entry_wall.resize(m_wall_entry_offsets[n]);
+  m_wall_entry_slot.resize(m_wall_entry_offsets[n]);
+  std::vector<std::uint32_t> fill(m_wall_entry_offsets.begin(), m_wall_entry_offsets.end() - 1);
+  for (std::size_t k = 0; k < m_wall_candidates.size(); ++k)
+    for (std::size_t s = 0; s < m_wall_candidates[k].size(); ++s) {
+      const std::uint32_t e = fill[m_wall_candidates[k][s]]++;
+      m_wall_entry_wall[e] = static_cast<std::uint32_t>(k);
+      m_wall_entry_slot[e] = static_cast<std::uint32_t>(s);
+    }
+  m_entry_candidates = m_candidate_builds;
+}
+
+template <int D>
 void Simulation<D>::count_conducting_slots() {
   // n_i: the list slots of i (as row or partner) and its candidacies with fixed-temperature
   // walls, the contacts that may conduct until the next rebuild
@@ -295,11 +315,23 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
         m_row_split[t] = std::max(m_row_split[t - 1], row);
       }
     }
+    // the particles each thread's accumulators cover: its rows and their partners (j > i)
+    m_acc_lo.assign(nt, 0);
+    m_acc_hi.assign(nt, 0);
+    for (int t = 0; t < nt; ++t) {
+      std::uint32_t hi = m_row_split[t + 1];
+      for (std::uint32_t i = m_row_split[t]; i < m_row_split[t + 1]; ++i)
+        if (offsets[i + 1] > offsets[i])
+          hi = std::max(hi, m_list.partners()[offsets[i + 1] - 1] + 1);
+      m_acc_lo[t] = m_row_split[t];
+      m_acc_hi[t] = hi;
+    }
     m_split_builds = m_list.builds();
   }
   // setup and outside re-evaluations (dt 0) may follow hand-made moves: rebuild the walls'
   // candidates then; in the step they follow the list.
   if (dt_history == 0.0 || !wall_candidates_valid()) build_wall_candidates();
+  if (m_entry_candidates != m_candidate_builds) build_wall_entries();
   if (m_capacity_builds != m_list.builds() || m_capacity_candidates != m_candidate_builds)
     count_conducting_slots();
   ++m_evaluations;
@@ -321,11 +353,24 @@ void Simulation<D>::reduce_accumulators(int nt, double kick_dt) {
   const long n = static_cast<long>(p.size());
   const Vec<D> g = params.gravity;
   const std::uint8_t* flags = p.flags.data();
+  const std::uint32_t* acc_lo = m_acc_lo.data();
+  const std::uint32_t* acc_hi = m_acc_hi.data();
+  const std::uint32_t* entry_offsets = m_wall_entry_offsets.data();
+  const std::uint32_t* entry_wall = m_wall_entry_wall.data();
+  const std::uint32_t* entry_slot = m_wall_entry_slot.data();
 #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
-  for (long i = 0; i < n; ++i) {
-    Acc s = m_acc[0][i];
-    if (nt == 1) m_acc[0][i] = Acc{};  // (several threads zero their own in the kernels)
-    for (int t = 1; t < nt; ++t) s.add(m_acc[t][i]);
+  for (long li = 0; li < n; ++li) {
+    const auto i = static_cast<std::uint32_t>(li);
+    // the threads' pair sums over the particles they cover, then the walls' (one thread
+    // zeroes what it read, for the next evaluation; several zero their own in the kernels)
+    Acc s{};
+    for (int t = 0; t < nt; ++t)
+      if (i >= acc_lo[t] && i < acc_hi[t]) {
+        s.add(m_acc[t][i]);
+        if (nt == 1) m_acc[t][i] = Acc{};
+      }
+    for (std::uint32_t e = entry_offsets[i]; e < entry_offsets[i + 1]; ++e)
+      s.add(m_wall_acc[entry_wall[e]][entry_slot[e]]);
     p.f[i] = p.mass[i] * g + s.f;
     p.torque[i] = s.torque;
     p.heat_rate[i] = s.heat_rate;

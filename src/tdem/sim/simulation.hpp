@@ -131,6 +131,7 @@ class Simulation {
     m_split_builds = -1;     // the thread split follows the restored list
     m_capacity_builds = -1;  // and so does the thermal limit's bound
     m_limit_evaluation = -1;
+    m_entry_candidates = -1;  // and the walls' entries
   }
 
  private:
@@ -165,6 +166,8 @@ class Simulation {
   /// old and new lists (both ascending) are merged so that each particle's history moves
   /// from its old slot to its new one; conductances and fluxes start at zero.
   void build_wall_candidates();
+  /// m_wall_entry_* from the candidates.
+  void build_wall_entries();
   /// m_capacity_per_slot from the list and the wall candidates.
   void count_conducting_slots();
   bool wall_candidates_valid() const;
@@ -211,6 +214,8 @@ class Simulation {
       heat_pending += b.heat_pending;
     }
   };
+  /// Thread `part`'s pair accumulators, zeroed over the particles it covers.
+  Acc* thread_accumulators(int part);
   /// Per-thread sums of one force evaluation (padded against false sharing).
   struct alignas(64) Tally {
     double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
@@ -235,7 +240,13 @@ class Simulation {
   bool m_list_outdated = true;     // the list needs a rebuild (set by pack_records)
   bool m_acc_zero = false;         // every accumulator is zero (a one-thread reduction zeroes them)
   bool m_acc_reusable = false;     // this evaluation may skip zeroing them (set by compute_forces)
-  std::vector<std::vector<Acc>> m_acc;    // per thread, per particle
+  std::vector<std::vector<Acc>> m_acc;  // per thread, per particle
+  /// per thread: the particles [lo, hi) its pair accumulators cover (its rows and their
+  /// partners); only those are zeroed and reduced
+  std::vector<std::uint32_t> m_acc_lo, m_acc_hi;
+  std::vector<std::vector<Acc>> m_wall_acc;  // per wall, per candidate slot
+  /// the walls' candidate slots of each particle (CSR, walls ascending), for the reduction
+  std::vector<std::uint32_t> m_wall_entry_offsets, m_wall_entry_wall, m_wall_entry_slot;
   std::vector<Tally> m_tally;             // per thread
   std::vector<PairBlock<D>> m_blocks;     // per thread: the vectorised kernel's results
   std::vector<std::uint32_t> m_pair_row;  // row (particle i) of each list slot
@@ -256,6 +267,7 @@ class Simulation {
   std::vector<Vec<D>> m_wall_point_build;  // wall points when the candidates were built
   long m_wall_builds = -1;                 // list builds when the candidates were built
   long m_candidate_builds = 0;             // builds of the wall candidates (not persisted)
+  long m_entry_candidates = -1;            // m_candidate_builds when m_wall_entry_* were built
   bool m_any_fixed_motion = false;         // some particle is held (set by pack_records)
   int m_single_material = -1;              // the one material of all particles, or -1
   /// Per wall, per candidate slot: the contact history with the wall (ξ [m], s_t [N/m],

@@ -200,6 +200,19 @@ void Simulation<D>::pack_records(double dt) {
 }
 
 template <int D>
+typename Simulation<D>::Acc* Simulation<D>::thread_accumulators(int part) {
+  auto& acc_vec = m_acc[part];
+  const std::size_t n = particles.size();
+  // zeroed by its own thread (zeroes written by the reducing threads would move lines
+  // between cores) over the particles it covers, unless a one-thread reduction left them zero
+  if (acc_vec.size() != n)
+    acc_vec.assign(n, Acc{});
+  else if (!m_acc_reusable)
+    std::fill(acc_vec.begin() + m_acc_lo[part], acc_vec.begin() + m_acc_hi[part], Acc{});
+  return acc_vec.data();
+}
+
+template <int D>
 void Simulation<D>::pair_kernel(double dt) {
   if (!m_records_current) pack_records(0.0);
   const bool any_fixed = m_any_fixed_motion;
@@ -222,7 +235,6 @@ template <int D>
 template <bool kPerPair, bool kAnyFixed>
 void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
   auto& p = particles;
-  const long n = static_cast<long>(p.size());
   const int nt = static_cast<int>(m_acc.size());
   const std::uint32_t* offsets = m_list.offsets().data();
   const std::uint32_t* partners = m_list.partners().data();
@@ -255,12 +267,7 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
   {
     const int team = omp_get_num_threads();
     for (int part = omp_get_thread_num(); part < nt; part += team) {
-      auto& acc_vec = m_acc[part];
-      // zeroed by its own thread (zeroes written by the reducing threads would move lines
-      // between cores), unless a one-thread reduction left them zero
-      if (!m_acc_reusable || acc_vec.size() != static_cast<std::size_t>(n))
-        acc_vec.assign(n, Acc{});
-      Acc* acc = acc_vec.data();
+      Acc* acc = thread_accumulators(part);
       PairBlock<D>& blk = m_blocks[part];
       const std::uint32_t k_begin = offsets[m_row_split[part]];
       const std::uint32_t k_end = offsets[m_row_split[part + 1]];
@@ -292,7 +299,6 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
 template <int D>
 void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_material) {
   auto& p = particles;
-  const long n = static_cast<long>(p.size());
   const int nt = static_cast<int>(m_acc.size());
   const std::uint32_t* offsets = m_list.offsets().data();
   const std::uint32_t* partners = m_list.partners().data();
@@ -311,12 +317,7 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
   {
     const int team = omp_get_num_threads();
     for (int part = omp_get_thread_num(); part < nt; part += team) {
-      auto& acc_vec = m_acc[part];
-      // zeroed by its own thread (zeroes written by the reducing threads would move lines
-      // between cores), unless a one-thread reduction left them zero
-      if (!m_acc_reusable || acc_vec.size() != static_cast<std::size_t>(n))
-        acc_vec.assign(n, Acc{});
-      Acc* acc = acc_vec.data();
+      Acc* acc = thread_accumulators(part);
       Tally tl{};
       // shares the heat of one contact between i (a) and j (b); sums the causes
       auto book = [&](Acc& a, Acc& b, double share, double friction, double damping,

@@ -32,14 +32,17 @@ void Simulation<D>::for_each_wall(Body&& body) {
   const long n_walls = static_cast<long>(walls.size());
   long wall_contacts = 0;
   double max_ratio = 0.0;
-  // wall k on thread k mod nt (deterministic), into that thread's accumulators and tally
+  m_wall_acc.resize(walls.size());
+  // wall k on thread k mod nt (deterministic), into the wall's accumulators (one per
+  // candidate slot; the reduction adds them to the particles) and the thread's tally
 #pragma omp parallel for num_threads(nt) if (nt > 1 && n_walls > 1) schedule(static, 1) \
     reduction(+ : wall_contacts) reduction(max : max_ratio)
   for (long k = 0; k < n_walls; ++k) {
     const int t = nt > 1 && n_walls > 1 ? omp_get_thread_num() : 0;
     walls[k].force = Vec<D>{};
     walls[k].contacts = 0;
-    body(k, t, m_acc[t].data(), m_tally[t], wall_contacts, max_ratio);
+    m_wall_acc[k].assign(m_wall_candidates[k].size(), Acc{});
+    body(k, t, m_wall_acc[k].data(), m_tally[t], wall_contacts, max_ratio);
   }
   m_stats.wall_contacts += wall_contacts;
   m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, max_ratio);
@@ -150,7 +153,7 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
       for (int l = 0; l < count; ++l) {
         const std::uint32_t i = scratch.particle[l], s = scratch.slot[l];
         hist[s] = scratch.history.get(l);
-        Acc& a = acc[i];
+        Acc& a = acc[s];
         Vec<D> f;
         for (int d = 0; d < D; ++d) f[d] = blk.force[d][l];
         a.f += f;
@@ -194,14 +197,14 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
       double delta = 0.0;
       Vec<D> n{};
       if (!w.touch(hi.x, hi.r, delta, n)) {
-        if (hist[s].active()) wall_release(k, s, i, n, dt, acc[i], tl, wall_heat);
+        if (hist[s].active()) wall_release(k, s, i, n, dt, acc[s], tl, wall_heat);
         continue;
       }
       if (!(delta < hi.r)) {  // centre on or beyond the surface: no d = n (R - delta)
         ContactInput<D> in;
         in.delta = delta;
         in.n = n;
-        wall_contact_scalar(k, s, i, in, dt, acc[i], tl, wall_heat, wall_contacts, max_ratio);
+        wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wall_heat, wall_contacts, max_ratio);
         continue;
       }
       // the wall as a partner of radius 0 at the contact point: d = n (R - delta)
@@ -250,10 +253,10 @@ void Simulation<D>::wall_kernel_reference(double dt) {
       wall_h[s] = 0.0;
       wall_q[s] = 0.0;
       if (!w.touch(hi.x, hi.r, in.delta, in.n)) {
-        if (hist[s].active()) wall_release(k, s, i, in.n, dt, acc[i], tl, wall_heat);
+        if (hist[s].active()) wall_release(k, s, i, in.n, dt, acc[s], tl, wall_heat);
         continue;
       }
-      wall_contact_scalar(k, s, i, in, dt, acc[i], tl, wall_heat, wall_contacts, max_ratio);
+      wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wall_heat, wall_contacts, max_ratio);
     }
     w.heat += wall_heat;
   });
