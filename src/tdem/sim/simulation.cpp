@@ -290,36 +290,43 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
   auto& p = particles;
   const std::size_t n = p.size();
   const int nt = thread_count();
+  // the pair kernel's parts: kPartsPerThread per thread, taken by the threads as they come
+  // free (a core slowed by other work takes fewer), each with its own accumulators, which
+  // the reduction adds in part order (results fixed by the thread count)
+  const int np = nt == 1 ? 1 : kPartsPerThread * nt;
+  m_threads = nt;
   m_stats = ContactStats{};
   m_elastic = 0.0;
-  m_acc.resize(nt);
   // the kernels zero the accumulators unless the last reduction left them zero
-  m_acc_reusable = std::exchange(m_acc_zero, false) && m_acc.size() == static_cast<std::size_t>(nt);
-  m_tally.assign(nt, Tally{});
-  // row split: equal pair counts per thread (deterministic for a given thread count), and
+  m_acc_reusable = std::exchange(m_acc_zero, false) && m_acc.size() == static_cast<std::size_t>(np);
+  m_acc.resize(np);
+  m_tally.assign(np, Tally{});
+  // row split: equal pair counts per part (deterministic for a given thread count), and
   // the row of each list slot
-  if (m_split_builds != m_list.builds() || m_row_split.size() != static_cast<std::size_t>(nt) + 1) {
+  if (m_split_builds != m_list.builds() || m_row_split.size() != static_cast<std::size_t>(np) + 1) {
     const auto& offsets = m_list.offsets();
     m_pair_row.resize(m_list.pairs());
     for (std::size_t i = 0; i < n; ++i)
       std::fill(m_pair_row.begin() + offsets[i], m_pair_row.begin() + offsets[i + 1],
                 static_cast<std::uint32_t>(i));
-    m_row_split.assign(nt + 1, 0);
-    m_row_split[nt] = static_cast<std::uint32_t>(n);
+    m_row_split.assign(np + 1, 0);
+    m_row_split[np] = static_cast<std::uint32_t>(n);
     if (n > 0) {
       const double total = offsets[n];
-      for (int t = 1; t < nt; ++t) {
-        const auto target = static_cast<std::uint32_t>(total * t / nt);
+      for (int t = 1; t < np; ++t) {
+        const auto target = static_cast<std::uint32_t>(total * t / np);
         const auto row = static_cast<std::uint32_t>(
             std::lower_bound(offsets.begin(), offsets.end() - 1, target) - offsets.begin());
         m_row_split[t] = std::max(m_row_split[t - 1], row);
       }
     }
-    // the particles each thread's accumulators cover: its rows and their partners (j > i)
-    m_acc_lo.assign(nt, 0);
-    m_acc_hi.assign(nt, 0);
-    for (int t = 0; t < nt; ++t) {
-      std::uint32_t hi = m_row_split[t + 1];
+    // the particles each part's accumulators cover: its rows and their partners (j > i),
+    // with hi non-decreasing over the parts (so the parts covering a particle are
+    // consecutive)
+    m_acc_lo.assign(np, 0);
+    m_acc_hi.assign(np, 0);
+    for (int t = 0; t < np; ++t) {
+      std::uint32_t hi = std::max(m_row_split[t + 1], t > 0 ? m_acc_hi[t - 1] : 0u);
       for (std::uint32_t i = m_row_split[t]; i < m_row_split[t + 1]; ++i)
         if (offsets[i + 1] > offsets[i])
           hi = std::max(hi, m_list.partners()[offsets[i + 1] - 1] + 1);
@@ -343,32 +350,37 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
       m_pair_table[a * n_mat + b] = PairChunkParams::of(materials.pair(a, b), params.contact);
   pair_kernel(dt_history);
   wall_kernel(dt_history);
-  reduce_accumulators(nt, kick ? 0.5 * dt_history : 0.0);
+  reduce_accumulators(nt, np, kick ? 0.5 * dt_history : 0.0);
   m_records_current = false;  // until the next pack_records
 }
 
 template <int D>
-void Simulation<D>::reduce_accumulators(int nt, double kick_dt) {
+void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
   auto& p = particles;
   const long n = static_cast<long>(p.size());
   const Vec<D> g = params.gravity;
   const std::uint8_t* flags = p.flags.data();
   const std::uint32_t* acc_lo = m_acc_lo.data();
   const std::uint32_t* acc_hi = m_acc_hi.data();
+  const std::uint32_t* split = m_row_split.data();
   const std::uint32_t* entry_offsets = m_wall_entry_offsets.data();
   const std::uint32_t* entry_wall = m_wall_entry_wall.data();
   const std::uint32_t* entry_slot = m_wall_entry_slot.data();
 #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
   for (long li = 0; li < n; ++li) {
     const auto i = static_cast<std::uint32_t>(li);
-    // the threads' pair sums over the particles they cover, then the walls' (one thread
-    // zeroes what it read, for the next evaluation; several zero their own in the kernels)
+    // the parts' pair sums, in part order: the part of row i and the earlier ones that
+    // reach i (acc_hi is non-decreasing); then the walls'. One part (one thread) zeroes what
+    // it read, for the next evaluation; several parts are zeroed by their threads.
+    int last = static_cast<int>(std::upper_bound(split + 1, split + np, i) - (split + 1));
+    int first = last;
+    while (first > 0 && acc_hi[first - 1] > i) --first;
     Acc s{};
-    for (int t = 0; t < nt; ++t)
-      if (i >= acc_lo[t] && i < acc_hi[t]) {
-        s.add(m_acc[t][i]);
-        if (nt == 1) m_acc[t][i] = Acc{};
-      }
+    for (int t = first; t <= last; ++t) {
+      Acc& a = m_acc[t][i - acc_lo[t]];
+      s.add(a);
+      if (np == 1) a = Acc{};
+    }
     for (std::uint32_t e = entry_offsets[i]; e < entry_offsets[i + 1]; ++e)
       s.add(m_wall_acc[entry_wall[e]][entry_slot[e]]);
     p.f[i] = p.mass[i] * g + s.f;

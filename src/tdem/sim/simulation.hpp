@@ -174,7 +174,7 @@ class Simulation {
   /// Sums the threads' accumulators into the particles (one thread: and zeroes them for the
   /// next evaluation); kick_dt > 0: the step's second half-kick by kick_dt [s] in the same
   /// pass.
-  void reduce_accumulators(int nt, double kick_dt);
+  void reduce_accumulators(int nt, int np, double kick_dt);
   void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
 
   using Hot = PairParticle<D>;
@@ -240,14 +240,19 @@ class Simulation {
   bool m_list_outdated = true;     // the list needs a rebuild (set by pack_records)
   bool m_acc_zero = false;         // every accumulator is zero (a one-thread reduction zeroes them)
   bool m_acc_reusable = false;     // this evaluation may skip zeroing them (set by compute_forces)
-  std::vector<std::vector<Acc>> m_acc;  // per thread, per particle
-  /// per thread: the particles [lo, hi) its pair accumulators cover (its rows and their
+  /// parts of the pair kernel per thread (several threads): a thread that finishes early
+  /// takes the next part
+  static constexpr int kPartsPerThread = 4;
+  int m_threads = 1;  // threads of the current evaluation
+  /// per part, per particle of [m_acc_lo, m_acc_hi) (index i - lo)
+  std::vector<std::vector<Acc>> m_acc;
+  /// per part: the particles [lo, hi) its pair accumulators cover (its rows and their
   /// partners); only those are zeroed and reduced
   std::vector<std::uint32_t> m_acc_lo, m_acc_hi;
   std::vector<std::vector<Acc>> m_wall_acc;  // per wall, per candidate slot
   /// the walls' candidate slots of each particle (CSR, walls ascending), for the reduction
   std::vector<std::uint32_t> m_wall_entry_offsets, m_wall_entry_wall, m_wall_entry_slot;
-  std::vector<Tally> m_tally;             // per thread
+  std::vector<Tally> m_tally;             // per part (the walls add to the first nt)
   std::vector<PairBlock<D>> m_blocks;     // per thread: the vectorised kernel's results
   std::vector<std::uint32_t> m_pair_row;  // row (particle i) of each list slot
   /// A thread's buffers of the walls' vector kernel: one chunk's histories, and per lane the

@@ -85,12 +85,13 @@ struct BlockSums {
   double conductance = 0.0;    // the largest conductance [W/K]
 };
 
-/// The third pass: the block's results into the thread's accumulators. Row i's sums stay in
-/// `ai` while the row lasts (`row`: its particle), partner j's are added one by one.
+/// The third pass: the block's results into the part's accumulators (particle i at
+/// accumulators[i - lo]). Row i's sums stay in `ai` while the row lasts (`row`: its
+/// particle), partner j's are added one by one.
 template <int D, class Acc>
 void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
-                   const PairBlock<D>& block, Acc* accumulators, Acc& row_sums, std::uint32_t& row,
-                   BlockSums& sums) {
+                   const PairBlock<D>& block, Acc* accumulators, std::uint32_t lo, Acc& row_sums,
+                   std::uint32_t& row, BlockSums& sums) {
   // restrict: the accumulators' stores do not alias the block, so loads need not wait
   const PairBlock<D>& __restrict blk = block;
   Acc* __restrict acc = accumulators;
@@ -124,14 +125,14 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   const std::uint32_t k_end = k0 + count;
   for (std::uint32_t i = pair_row[k0], k = k0; k < k_end; ++i) {
     if (i != row) {  // a new row starts
-      acc[row].add(ai);
+      acc[row - lo].add(ai);
       ai = Acc{};
       row = i;
     }
     const std::uint32_t row_end = std::min(offsets[i + 1], k_end);
     for (; k < row_end; ++k) {
       const int l = static_cast<int>(k - k0);
-      Acc& aj = acc[partners[k]];
+      Acc& aj = acc[partners[k] - lo];
       for (int a = 0; a < D; ++a) {
         ai.f[a] += blk.force[a][l];
         aj.f[a] -= blk.force[a][l];
@@ -202,13 +203,13 @@ void Simulation<D>::pack_records(double dt) {
 template <int D>
 typename Simulation<D>::Acc* Simulation<D>::thread_accumulators(int part) {
   auto& acc_vec = m_acc[part];
-  const std::size_t n = particles.size();
-  // zeroed by its own thread (zeroes written by the reducing threads would move lines
-  // between cores) over the particles it covers, unless a one-thread reduction left them zero
-  if (acc_vec.size() != n)
-    acc_vec.assign(n, Acc{});
+  const std::size_t covered = m_acc_hi[part] - m_acc_lo[part];
+  // zeroed by the thread that runs the part (zeroes written by the reducing threads would
+  // move lines between cores), unless a one-part reduction left them zero
+  if (acc_vec.size() != covered)
+    acc_vec.assign(covered, Acc{});
   else if (!m_acc_reusable)
-    std::fill(acc_vec.begin() + m_acc_lo[part], acc_vec.begin() + m_acc_hi[part], Acc{});
+    std::fill(acc_vec.begin(), acc_vec.end(), Acc{});
   return acc_vec.data();
 }
 
@@ -235,7 +236,7 @@ template <int D>
 template <bool kPerPair, bool kAnyFixed>
 void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
   auto& p = particles;
-  const int nt = static_cast<int>(m_acc.size());
+  const int nt = m_threads, np = static_cast<int>(m_acc.size());
   const std::uint32_t* offsets = m_list.offsets().data();
   const std::uint32_t* partners = m_list.partners().data();
   const std::uint32_t* pair_row = m_pair_row.data();
@@ -265,10 +266,11 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
 
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
-    const int team = omp_get_num_threads();
-    for (int part = omp_get_thread_num(); part < nt; part += team) {
-      Acc* acc = thread_accumulators(part);
-      PairBlock<D>& blk = m_blocks[part];
+    PairBlock<D>& blk = m_blocks[omp_get_thread_num()];
+#pragma omp for schedule(dynamic, 1)
+    for (int part = 0; part < np; ++part) {
+      Acc* acc = thread_accumulators(part);  // particle i at acc[i - lo]
+      const std::uint32_t lo = m_acc_lo[part];
       const std::uint32_t k_begin = offsets[m_row_split[part]];
       const std::uint32_t k_end = offsets[m_row_split[part + 1]];
       BlockSums sums;
@@ -280,9 +282,9 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
         // the law on every slot of the chunk; results kept where the pair touches
         gather_slots<D, kPerPair, kAnyFixed>(slots, k0, count, blk);
         evaluate_slots<D, kPerPair>(slots, k0, count, cp, fh, dh, dt, blk);
-        scatter_slots<D>(slots, k0, count, blk, acc, ai, row, sums);
+        scatter_slots<D>(slots, k0, count, blk, acc, lo, ai, row, sums);
       }
-      if (k_begin < k_end) acc[row].add(ai);
+      if (k_begin < k_end) acc[row - lo].add(ai);
       Tally tl{};
       tl.elastic = sums.elastic;
       tl.friction = sums.friction;
@@ -299,7 +301,7 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
 template <int D>
 void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_material) {
   auto& p = particles;
-  const int nt = static_cast<int>(m_acc.size());
+  const int nt = m_threads, np = static_cast<int>(m_acc.size());
   const std::uint32_t* offsets = m_list.offsets().data();
   const std::uint32_t* partners = m_list.partners().data();
   ContactHistoryColumns<D>& history = m_list.history();
@@ -313,11 +315,11 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
   const PairParams pp0 = single ? materials.pair(single_material, single_material) : PairParams{};
   const DampingConstants dc0 = DampingConstants::of(pp0);
 
-#pragma omp parallel num_threads(nt) if (nt > 1)
-  {
-    const int team = omp_get_num_threads();
-    for (int part = omp_get_thread_num(); part < nt; part += team) {
-      Acc* acc = thread_accumulators(part);
+#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(dynamic, 1)
+  for (int part = 0; part < np; ++part) {
+    {
+      Acc* acc = thread_accumulators(part);  // particle i at acc[i - lo]
+      const std::uint32_t lo = m_acc_lo[part];
       Tally tl{};
       // shares the heat of one contact between i (a) and j (b); sums the causes
       auto book = [&](Acc& a, Acc& b, double share, double friction, double damping,
@@ -345,7 +347,7 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
               double damping = 0.0, stiffness = 0.0;
               release_contact(in, h, dt, damping, stiffness);
               history.set(k, h);
-              book(ai, acc[j], pp.heat_share_i, 0.0, damping, stiffness);
+              book(ai, acc[j - lo], pp.heat_share_i, 0.0, damping, stiffness);
             }
             conductance[k] = 0.0;
             continue;
@@ -381,7 +383,7 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
               evaluate_contact(in, pp, single ? dc0 : DampingConstants::of(pp), opt, h, dt);
           history.set(k, h);
 
-          Acc& aj = acc[j];
+          Acc& aj = acc[j - lo];
           ai.f += out.force;
           aj.f -= out.force;
           ai.torque += out.torque_i;
@@ -400,7 +402,7 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
               in.delta > tl.max_overlap_ratio * r_min)
             tl.max_overlap_ratio = std::max(tl.max_overlap_ratio, in.delta / r_min);
         }
-        acc[i].add(ai);
+        acc[i - lo].add(ai);
       }
       m_tally[part] = tl;
     }

@@ -28,7 +28,7 @@ void Simulation<D>::wall_kernel(double dt) {
 template <int D>
 template <class Body>
 void Simulation<D>::for_each_wall(Body&& body) {
-  const int nt = static_cast<int>(m_acc.size());
+  const int nt = m_threads;
   const long n_walls = static_cast<long>(walls.size());
   long wall_contacts = 0;
   double max_ratio = 0.0;
@@ -122,7 +122,7 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
   const PairChunkParams* table = m_pair_table.data();  // (compute_forces fills it)
   const double fh = params.frictional_heat ? 1.0 : 0.0;
   const double dh = params.damping_heat ? 1.0 : 0.0;
-  const int nt = static_cast<int>(m_acc.size());
+  const int nt = m_threads;
   if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
   if (m_wall_scratch.size() < static_cast<std::size_t>(nt)) m_wall_scratch.resize(nt);
   for_each_wall([&](long k, int t, Acc* acc, Tally& tl, long& wall_contacts, double& max_ratio) {
