@@ -1,10 +1,11 @@
 #pragma once
 // The vectorisable middle of the engine's pair kernel: the Hertz–Mindlin law of
 // tdem::evaluate_contact (src/tdem/contact/hertz_mindlin.hpp) without rolling resistance,
-// written for one pair (evaluate_pair_lane) without a branch, so that the pair kernel's loop
-// over a chunk of list slots evaluates several contacts per instruction (2 lanes with SSE2,
-// 4 with AVX2, 8 with AVX-512; simulation_pairs.cpp), and the buffer that loop hands to the
-// scatter into the particles' accumulators (PairBlock).
+// written for one pair without a branch in three parts (pair_lane_geometry, pair_lane_spring,
+// pair_lane_friction; evaluate_pair_lane is the three in a row), so that the pair kernel's
+// three loops over a chunk of list slots (evaluate_slots) evaluate several contacts per
+// instruction (2 lanes with SSE2, 4 with AVX2, 8 with AVX-512; simulation_pairs.cpp), and
+// the buffer those loops share and hand to the scatter into the accumulators (PairBlock).
 //
 // Same physics as evaluate_contact to round-off: the divisions of one contact are merged into
 // one (1/d, R* and m* from one reciprocal), and the two Coulomb cut-backs (gross slip, and
@@ -19,7 +20,11 @@
 
 namespace tdem {
 
-/// List slots per chunk of the pair kernel: its buffer (45 doubles per slot in 3D) stays in L1.
+/// Guards the divisions of lanes whose result is not selected (smallest normal double).
+inline constexpr double kTiny = std::numeric_limits<double>::min();
+
+/// List slots per chunk of the pair kernel: its buffer (58 doubles per slot in 3D, 30 KB)
+/// stays in L1.
 inline constexpr int kPairChunk = 64;
 
 /// Components of a spin: 3 in 3D, 1 (about z) in 2D.
@@ -71,7 +76,7 @@ struct alignas(64) PairBlock {
   alignas(64) double r_j[N];               ///< [m]
   alignas(64) double m_num[N];             ///< m* = m_num / m_den [kg^2]
   alignas(64) double m_den[N];             ///< [kg]
-  alignas(64) double touching[N];          ///< 1 where the pair touches, else 0
+  alignas(64) double touching[N];          ///< 1 where the pair touches, else 0 (first loop)
   alignas(64) double temperature_drop[N];  ///< T_i - T_j [K]
   // material constants per pair (used when the particles have several materials)
   alignas(64) double e2[N], g8[N], c_n[N], c_t[N], friction_coefficient[N];
@@ -197,8 +202,6 @@ template <int D, bool kWall = false>
 template <int D>
 [[gnu::always_inline]] inline void pair_lane_spring(PairLane<D>& c, const PairChunkParams& pp,
                                                     double dt) {
-  // guards the divisions of lanes whose result is not selected (smallest normal double)
-  constexpr double kTiny = std::numeric_limits<double>::min();
   double v[D], xi[D], n[D];
   for (int a = 0; a < D; ++a) {
     v[a] = c.v_rel[a];
@@ -272,7 +275,6 @@ template <int D>
 template <int D>
 [[gnu::always_inline]] inline void pair_lane_friction(PairLane<D>& c, const PairChunkParams& pp,
                                                       double dt) {
-  constexpr double kTiny = std::numeric_limits<double>::min();
   double xi[D], v_t[D], n[D];
   for (int a = 0; a < D; ++a) {
     xi[a] = c.xi[a];
@@ -367,9 +369,10 @@ struct PairSlots {
 };
 
 /// The contact law on every slot [k0, k0 + count) of the slots' history columns, inputs from
-/// the block, results into it (simulation_pairs.cpp; the walls' kernel with kWall: partner
-/// j is a wall, R* = R_i, r_j = 0). The arrays are copied into locals first: loads through a shared
-/// frame inside the loop would keep GCC from vectorising it.
+/// the block, results into it, in three vector loops (simulation_pairs.cpp; the walls'
+/// kernel with kWall: partner j is a wall, R* = R_i, r_j = 0, and it sets the touching flags
+/// itself). The arrays are copied into locals first: loads through a shared frame inside
+/// the loop would keep GCC from vectorising it.
 template <int D, bool kPerPair, bool kWall = false>
 void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
                     const PairChunkParams& uniform, double fh, double dh, double dt,

@@ -3,14 +3,16 @@
 // The half list is walked in chunks of kPairChunk consecutive slots, three passes per chunk,
 // all in the L1 cache. gather_slots (scalar, row by row) copies what the law needs of the
 // two particles of each slot from their packed records into the chunk's PairBlock.
-// evaluate_slots (pair_chunk.hpp: evaluate_pair_lane in one vector loop) evaluates the law
-// for every slot, touching or not, reading and writing the slot's history columns in place
-// and keeping the results of the touching ones (a pair that is apart gets empty history and
-// books what releasing its contact costs). scatter_slots adds the block to the thread's
-// accumulators: row i's sums stay in registers while the row lasts, partner j's are added
-// one by one. Rolling resistance (or SimParams::reference_pair_kernel) takes the fused
-// scalar loop over evaluate_contact (pair_kernel_reference), the reference the vectorised
-// path is tested against (tests/unit/test_pair_kernel.cpp, tests/unit/test_threading.cpp).
+// evaluate_slots (pair_chunk.hpp: three vector loops) evaluates the law for every slot,
+// touching or not, reading and writing the slot's history columns in place and keeping the
+// results of the touching ones (a pair that is apart gets empty history and books what
+// releasing its contact costs). scatter_slots adds the block to the part's accumulators:
+// row i's sums stay in registers while the row lasts, partner j's are added one by one.
+// With several threads the rows are split into parts that the threads take as they come
+// free (Simulation::kPartsPerThread). Rolling resistance (or SimParams::reference_pair_kernel)
+// takes the fused scalar loop over evaluate_contact (pair_kernel_reference), the reference the
+// vectorised path is tested against (tests/unit/test_pair_kernel.cpp,
+// tests/unit/test_threading.cpp).
 #include <omp.h>
 
 #include <algorithm>
