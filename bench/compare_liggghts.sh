@@ -4,6 +4,12 @@
 # 2 processes / threads, in one run on the same machine. See docs/BENCHMARKS.md.
 #
 #   bench/compare_liggghts.sh            # tdem from build/release (TDEM=... to override)
+#   PIN_CPU=0 bench/compare_liggghts.sh  # the 1-process and 1-thread runs both on core 0
+#
+# On a shared host one core can be much slower than the other for minutes (measured: the
+# same binary 6.0 s on one vCPU, 7.6 s on the other; LIGGGHTS 17.7 s against 26.6 s), so an
+# unpinned 1 against 1 comparison may put the two codes on different cores. PIN_CPU puts
+# both single runs on the same core (taskset).
 #
 # Installs LIGGGHTS (Debian package `liggghts`) with apt-get when it is missing; where that
 # is not possible it says so and runs tdem only.
@@ -12,6 +18,8 @@ cd "$(dirname "$0")/.."
 ROOT=$PWD
 TDEM=${TDEM:-build/release/tdem}
 THREADS=${THREADS:-"1 2"}
+PIN=()
+[[ -n ${PIN_CPU:-} ]] && PIN=(taskset -c "$PIN_CPU")
 WORK=$(mktemp -d /tmp/tdem_compare.XXXXXX)
 STEPS=2000
 ATOMS=21952
@@ -39,7 +47,7 @@ if ((have_liggghts)); then
     mkdir -p "$d"
     cp bench/liggghts-dense-fcc-thermal.in "$d/in.fcc"
     if ((np == 1)); then
-      (cd "$d" && liggghts -in in.fcc > out.txt 2>&1) || { echo "liggghts failed: $d/out.txt" >&2; continue; }
+      (cd "$d" && "${PIN[@]}" liggghts -in in.fcc > out.txt 2>&1) || { echo "liggghts failed: $d/out.txt" >&2; continue; }
     else
       (cd "$d" && mpirun -np $np --allow-run-as-root --oversubscribe liggghts -in in.fcc > out.txt 2>&1) ||
         { echo "mpirun liggghts failed: $d/out.txt" >&2; continue; }
@@ -53,7 +61,9 @@ if ((have_liggghts)); then
 fi
 for nt in $THREADS; do
   d=$WORK/tdem_t$nt
-  OMP_NUM_THREADS=$nt "$TDEM" run bench/dense_fcc_thermal.toml --out "$d" --force > "$d.log" 2>&1 ||
+  pin=()
+  ((nt == 1)) && pin=("${PIN[@]}")
+  OMP_NUM_THREADS=$nt "${pin[@]}" "$TDEM" run bench/dense_fcc_thermal.toml --out "$d" --force > "$d.log" 2>&1 ||
     { echo "tdem failed: $d.log" >&2; exit 1; }
   read -r loop ncont tall steps < <(python3 - "$d/summary.json" <<'PY'
 import json, sys
