@@ -171,9 +171,9 @@ class Simulation {
   /// m_capacity_per_slot from the list and the wall candidates.
   void count_conducting_slots();
   bool wall_candidates_valid() const;
-  /// Sums the threads' accumulators into the particles (one thread: and zeroes them for the
-  /// next evaluation); kick_dt > 0: the step's second half-kick by kick_dt [s] in the same
-  /// pass.
+  /// Sums the np parts' accumulators and the walls' into the particles on nt threads (one
+  /// part: and zeroes them for the next evaluation); kick_dt > 0: the step's second
+  /// half-kick by kick_dt [s] in the same pass.
   void reduce_accumulators(int nt, int np, double kick_dt);
   void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
 
@@ -201,7 +201,7 @@ class Simulation {
     in.w_j = Spin<D>{};
     return in;
   }
-  /// What a force evaluation adds to a particle (one buffer per thread).
+  /// What a force evaluation adds to a particle (one buffer per part and per wall).
   struct alignas(D == 3 ? 64 : 8) Acc {  // (one cache line in 3D)
     Vec<D> f;
     Spin<D> torque;
@@ -214,9 +214,10 @@ class Simulation {
       heat_pending += b.heat_pending;
     }
   };
-  /// Thread `part`'s pair accumulators, zeroed over the particles it covers.
+  /// Part `part`'s pair accumulators (particle i at [i - m_acc_lo[part]]), zeroed unless a
+  /// one-part reduction left them zero.
   Acc* thread_accumulators(int part);
-  /// Per-thread sums of one force evaluation (padded against false sharing).
+  /// Per-part sums of one force evaluation (padded against false sharing).
   struct alignas(64) Tally {
     double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
     double max_overlap_ratio = 0.0;
@@ -264,7 +265,7 @@ class Simulation {
   };
   std::vector<WallScratch> m_wall_scratch;    // per thread
   std::vector<PairChunkParams> m_pair_table;  // per material pair (a * n + b)
-  std::vector<std::uint32_t> m_row_split;     // rows of thread t: [split[t], split[t+1])
+  std::vector<std::uint32_t> m_row_split;     // rows of part t: [split[t], split[t+1])
   long m_split_builds = -1;
   /// Per wall, the candidate particles (ascending ids); slot s of wall k is particle
   /// m_wall_candidates[k][s], and the three per-slot arrays below have the list's length.
@@ -285,7 +286,6 @@ class Simulation {
   /// evaluation [W] (0 apart).
   std::vector<std::vector<double>> m_wall_flux;
   std::vector<Vec<D>> m_wall_force_old;  // wall forces of the previous step [N]
-  /// min_i m_i c_i / sum_j H_ij of the last evaluation (computed in the reduction) [s]
   double m_conductance_max = 0.0;  // the largest contact conductance of the last evaluation [W/K]
   /// min_i m_i c_i / n_i over the particles with n_i > 0 conducting slots (list pairs and
   /// fixed-temperature walls' candidacies) [J/K]: with m_conductance_max a lower bound of
