@@ -109,13 +109,7 @@ void evaluate_chunks(benchmark::State& state) {
   tdem::ContactHistoryColumns<D> history;
   history.assign_empty(n_slots);
   tdem::PairSlots<D> slots{};
-  for (int a = 0; a < D; ++a) {
-    slots.xi[a] = history.xi(a);
-    slots.td[a] = history.tangential_damping(a);
-  }
-  slots.st = history.stiffness();
-  slots.nd = history.normal_damping();
-  slots.conductance = history.conductance().data();
+  slots.use_history(history);
   tdem::PairParams pair;
   pair.e_star = 1.1e11;
   pair.g_star = 4.3e10;

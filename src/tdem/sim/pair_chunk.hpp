@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "tdem/contact/contact_history.hpp"
 #include "tdem/contact/hertz_mindlin.hpp"
 
 namespace tdem {
@@ -143,6 +144,7 @@ struct PairLane {
   double tangential_damping[D];  ///< [N]
   double normal_damping;         ///< [N]
   // the geometry (pair_lane_geometry), which the law (pair_lane_law) starts from
+  double dist2;    ///< |d|^2 [m^2]: the pair touches when dist2 < (R_i + R_j)^2
   double n[D];     ///< unit normal from i to j [-]
   double delta;    ///< overlap [m]
   double a_c;      ///< contact radius sqrt(R* delta) [m]
@@ -180,6 +182,7 @@ template <int D, bool kWall = false>
 [[gnu::always_inline]] inline void pair_lane_geometry(PairLane<D>& c) {
   double dist2 = 0.0;
   for (int a = 0; a < D; ++a) dist2 += c.d[a] * c.d[a];
+  c.dist2 = dist2;
   const double dist = std::sqrt(dist2);
   const double ri = c.r_i, rj = c.r_j, r_sum = ri + rj, m_den = c.m_den;
   // one division for 1/d, R* = R_i R_j / (R_i + R_j) and m* = m_num / m_den
@@ -366,6 +369,17 @@ struct PairSlots {
   double* st;
   double* nd;
   double* conductance;  // per slot [W/K]
+
+  /// Points the history and conductance columns at those of `columns`.
+  void use_history(ContactHistoryColumns<D>& columns) {
+    for (int a = 0; a < D; ++a) {
+      xi[a] = columns.xi(a);
+      td[a] = columns.tangential_damping(a);
+    }
+    st = columns.stiffness();
+    nd = columns.normal_damping();
+    conductance = columns.conductance().data();
+  }
 };
 
 /// The contact law on every slot [k0, k0 + count) of the slots' history columns, inputs from
@@ -393,20 +407,16 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
 #pragma omp simd
   for (int l = 0; l < count; ++l) {
     PairLane<D> c;
-    double dist2 = 0.0;
-    for (int a = 0; a < D; ++a) {
-      c.d[a] = blk.d[a][l];
-      dist2 += c.d[a] * c.d[a];
-    }
+    for (int a = 0; a < D; ++a) c.d[a] = blk.d[a][l];
     c.r_i = blk.r_i[l];
     c.r_j = blk.r_j[l];
     c.m_num = blk.m_num[l];
     c.m_den = blk.m_den[l];
+    pair_lane_geometry<D, kWall>(c);
     if constexpr (!kWall) {  // (the walls' kernel passes touching candidates only)
       const double r_sum = c.r_i + c.r_j;
-      blk.touching[l] = dist2 < r_sum * r_sum ? 1.0 : 0.0;
+      blk.touching[l] = c.dist2 < r_sum * r_sum ? 1.0 : 0.0;
     }
-    pair_lane_geometry<D, kWall>(c);
     for (int a = 0; a < D; ++a) blk.n[a][l] = c.n[a];
     blk.delta[l] = c.delta;
     blk.a_c[l] = c.a_c;

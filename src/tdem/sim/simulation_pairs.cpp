@@ -256,14 +256,7 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
   slots.material = p.material.data();
   slots.table = table;
   slots.n_mat = n_mat;
-  ContactHistoryColumns<D>& columns = m_list.history();
-  for (int a = 0; a < D; ++a) {
-    slots.xi[a] = columns.xi(a);
-    slots.td[a] = columns.tangential_damping(a);
-  }
-  slots.st = columns.stiffness();
-  slots.nd = columns.normal_damping();
-  slots.conductance = columns.conductance().data();
+  slots.use_history(m_list.history());
   if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
 
 #pragma omp parallel num_threads(nt) if (nt > 1)

@@ -130,13 +130,7 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
     WallScratch& scratch = m_wall_scratch[t];
     if (scratch.history.size() != kPairChunk) scratch.history.assign_empty(kPairChunk);
     PairSlots<D> slots{};
-    for (int a = 0; a < D; ++a) {
-      slots.xi[a] = scratch.history.xi(a);
-      slots.td[a] = scratch.history.tangential_damping(a);
-    }
-    slots.st = scratch.history.stiffness();
-    slots.nd = scratch.history.normal_damping();
-    slots.conductance = scratch.history.conductance().data();
+    slots.use_history(scratch.history);
 
     Wall<D>& w = walls[k];
     const auto& candidates = m_wall_candidates[k];
