@@ -174,10 +174,6 @@ TEST(Threading, WallContactBeyondTheCentreTakesTheScalarLaw) {
   EXPECT_GT(vec[2], 0.0);  // pushed back up
 }
 
-}  // namespace
-
-namespace {
-
 // Two spheres slide on a plane floor (tangential spring and dashpot history with the wall)
 // while, to the side and out of reach, three spheres near the floor fly up and out of its
 // candidate list and a fourth comes down into it, so the list is rebuilt many times and the

@@ -42,15 +42,17 @@ struct ParticleStore {
        heat_capacity, material, flags);
   }
   /// Reorders every field: place k takes particle order[k] (a permutation of 0 .. size-1).
-  /// Ids travel with their particles.
+  /// Ids travel with their particles. The fields are persist()'s, so a field added there is
+  /// reordered too.
   void permute(const std::vector<std::uint32_t>& order) {
-    auto apply = [&](auto& field) {
-      auto old = field;
-      for (std::size_t k = 0; k < order.size(); ++k) field[k] = old[order[k]];
+    auto reorder = [&order](auto&... fields) {
+      auto apply = [&order](auto& field) {
+        const auto old = field;
+        for (std::size_t k = 0; k < order.size(); ++k) field[k] = old[order[k]];
+      };
+      (apply(fields), ...);
     };
-    apply(id), apply(x), apply(v), apply(w), apply(f), apply(torque), apply(radius0);
-    apply(radius), apply(mass), apply(inertia), apply(temperature), apply(heat_rate);
-    apply(heat_pending), apply(heat_capacity), apply(material), apply(flags);
+    persist(reorder);
   }
 
   bool fixed_motion(std::size_t i) const { return flags[i] & kFixedMotion; }
