@@ -1,11 +1,12 @@
 #pragma once
 // The vectorisable middle of the engine's pair kernel: the Hertz–Mindlin law of
 // tdem::evaluate_contact (src/tdem/contact/hertz_mindlin.hpp) without rolling resistance,
-// written for one pair without a branch in three parts (pair_lane_geometry, pair_lane_spring,
-// pair_lane_friction; evaluate_pair_lane is the three in a row), so that the pair kernel's
-// three loops over a chunk of list slots (evaluate_slots) evaluate several contacts per
-// instruction (2 lanes with SSE2, 4 with AVX2, 8 with AVX-512; simulation_pairs.cpp), and
-// the buffer those loops share and hand to the scatter into the accumulators (PairBlock).
+// written for one pair without a branch in four parts (pair_lane_geometry, pair_lane_spring,
+// pair_lane_cutback, pair_lane_friction; evaluate_pair_lane is the four in a row), so that
+// the pair kernel's four loops over a chunk of list slots (evaluate_slots) evaluate several
+// contacts per instruction (2 lanes with SSE2, 4 with AVX2, 8 with AVX-512;
+// simulation_pairs.cpp), and the buffer those loops share and hand to the scatter into the
+// accumulators (PairBlock).
 //
 // Same physics as evaluate_contact to round-off: the divisions of one contact are merged into
 // one (1/d, R* and m* from one reciprocal), and the two Coulomb cut-backs (gross slip, and
@@ -87,7 +88,7 @@ struct alignas(64) PairBlock {
   alignas(64) double delta[N];    ///< [m]
   alignas(64) double a_c[N];      ///< [m]
   alignas(64) double sqrt_am[N];  ///< [sqrt(m kg)]
-  // the normal force and the spring's terms, from the second loop to the third
+  // the normal force and the spring's terms, from the second loop to the last
   alignas(64) double v_t[D][N];                      ///< [m/s]
   alignas(64) double f_n[N], f_elastic[N], f_nd[N];  ///< [N]
   alignas(64) double damping_normal[N];              ///< [J]
@@ -96,6 +97,7 @@ struct alignas(64) PairBlock {
   alignas(64) double damping_old_v[N];               ///< [W]
   alignas(64) double release_damping[N];             ///< [J]
   alignas(64) double release_stiffness[N];           ///< [J]
+  alignas(64) double slide[N], scale[N];             ///< the Coulomb cut-back [-]
   // results
   alignas(64) double force[D][N];     ///< force on i [N] (on j: minus that)
   alignas(64) double torque_i[S][N];  ///< [N m]
@@ -159,6 +161,9 @@ struct PairLane {
   double spring_old_v;       ///< f_s,old . v_t [W]
   double spring_energy_old;  ///< [J]
   double damping_old_v;      ///< f_td,old . v_t [W]
+  // the Coulomb cut-back (pair_lane_cutback), which pair_lane_friction applies
+  double slide;  ///< 1 in gross slip, else 0
+  double scale;  ///< min(1, f_max / |f|) of the force that is cut back [-]
   // results
   double force[D];        ///< force on i [N]
   double lever[S];        ///< n x f_t [N]: torque on i is R_i lever, on j R_j lever
@@ -194,7 +199,7 @@ template <int D, bool kWall = false>
   const double r_eff = kWall ? ri : ri * rj * (dist * m_den) * inv;
   const double m_eff = c.m_num * (dist * r_sum) * inv;
   c.delta = delta;
-  c.a_c = std::sqrt(r_eff * delta);
+  c.a_c = std::sqrt(std::max(r_eff * delta, 0.0));  // 0 when apart: every lane finite
   c.sqrt_am = std::sqrt(c.a_c * m_eff);
 }
 
@@ -272,9 +277,32 @@ template <int D>
   }
 }
 
-/// The last part of the contact law of one pair, from pair_lane_spring's results: the
-/// Coulomb cut-back (gross slip cuts the spring back; in stick spring + dashpot is capped),
-/// the forces, the new history and the energies of the step [s].
+/// The third part of the contact law of one pair, from pair_lane_spring's results: the
+/// Coulomb cut-back, as the factors pair_lane_friction applies (gross slip cuts the spring
+/// back; in stick spring + dashpot is capped). Its own vector loop: the chain of a square
+/// root and a division, which the rest of the law then does not wait for.
+template <int D>
+[[gnu::always_inline]] inline void pair_lane_cutback(PairLane<D>& c, const PairChunkParams& pp) {
+  const double s_t = pp.g8 * c.a_c, gamma_t = pp.c_t * c.sqrt_am;
+  const double f_max = pp.friction * c.f_n, f_max2 = f_max * f_max;
+  double fs2 = 0.0, ft2 = 0.0;
+  for (int a = 0; a < D; ++a) {
+    const double fs = -s_t * c.xi[a];
+    const double ft = fs - gamma_t * c.v_t[a];
+    fs2 += fs * fs;
+    ft2 += ft * ft;
+  }
+  // gross slip as a 0/1 factor: the selections are arithmetic, exact for finite values
+  // (1 x + 0 y = x), and the loop has no branch
+  const double slide = fs2 > f_max2 ? 1.0 : 0.0, stick = 1.0 - slide;
+  const double len2_cut = slide * fs2 + stick * ft2;
+  // f_max / |f| < 1 exactly when the force is cut back (no branch in the loop)
+  c.slide = slide;
+  c.scale = std::min(1.0, f_max / std::sqrt(std::max(len2_cut, kTiny)));
+}
+
+/// The last part of the contact law of one pair: pair_lane_cutback's factors applied, the
+/// forces, the new history and the energies of the step [s].
 template <int D>
 [[gnu::always_inline]] inline void pair_lane_friction(PairLane<D>& c, const PairChunkParams& pp,
                                                       double dt) {
@@ -286,23 +314,12 @@ template <int D>
   }
   const double s_t = pp.g8 * c.a_c, gamma_t = pp.c_t * c.sqrt_am;
   const double f_n = c.f_n;
-  const double f_max = pp.friction * f_n, f_max2 = f_max * f_max;
   double fs[D], ft[D];
-  double fs2 = 0.0, ft2 = 0.0;
   for (int a = 0; a < D; ++a) {
     fs[a] = -s_t * xi[a];
-    fs2 += fs[a] * fs[a];
-  }
-  for (int a = 0; a < D; ++a) {
     ft[a] = fs[a] - gamma_t * v_t[a];
-    ft2 += ft[a] * ft[a];
   }
-  // gross slip as a 0/1 factor: the selections below are arithmetic, exact for finite
-  // values (1 x + 0 y = x), and the loop has no branch
-  const double slide = fs2 > f_max2 ? 1.0 : 0.0, stick = 1.0 - slide;
-  const double len2_cut = slide * fs2 + stick * ft2;
-  // f_max / |f| < 1 exactly when the force is cut back (no branch in the loop)
-  const double scale = std::min(1.0, f_max / std::sqrt(std::max(len2_cut, kTiny)));
+  const double slide = c.slide, stick = 1.0 - slide, scale = c.scale;
   const double s_xi = slide * scale + stick, s_ft = slide + stick * scale;
   double xi_len2 = 0.0, td_v = 0.0, sp_v = 0.0;
   for (int a = 0; a < D; ++a) {
@@ -344,12 +361,14 @@ template <int D>
   c.damping_work = damping;
 }
 
-/// The contact law of one pair: pair_lane_geometry, pair_lane_spring, pair_lane_friction.
+/// The contact law of one pair: pair_lane_geometry, pair_lane_spring, pair_lane_cutback,
+/// pair_lane_friction.
 template <int D, bool kWall = false>
 [[gnu::always_inline]] inline void evaluate_pair_lane(PairLane<D>& c, const PairChunkParams& pp,
                                                       double dt) {
   pair_lane_geometry<D, kWall>(c);
   pair_lane_spring<D>(c, pp, dt);
+  pair_lane_cutback<D>(c, pp);
   pair_lane_friction<D>(c, pp, dt);
 }
 
@@ -383,10 +402,14 @@ struct PairSlots {
 };
 
 /// The contact law on every slot [k0, k0 + count) of the slots' history columns, inputs from
-/// the block, results into it, in three vector loops (simulation_pairs.cpp; the walls'
+/// the block, results into it, in four vector loops (simulation_pairs.cpp; the walls'
 /// kernel with kWall: partner j is a wall, R* = R_i, r_j = 0, and it sets the touching flags
 /// itself). The arrays are copied into locals first: loads through a shared frame inside
-/// the loop would keep GCC from vectorising it.
+/// the loop would keep GCC from vectorising it. A pair that is apart runs the same
+/// arithmetic on finite values (its contact radius is 0), so the last loop selects its
+/// results by multiplying with the 0/1 touching flag: written as `touch ? x : 0.0`, GCC 12
+/// stores x under a mask and then reloads and rewrites each column, and the reload waits for
+/// the masked store (no store-to-load forwarding): 27 % of the law's time in 3D.
 template <int D, bool kPerPair, bool kWall = false>
 void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
                     const PairChunkParams& uniform, double fh, double dh, double dt,
@@ -402,8 +425,9 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   double* __restrict h_nd = slots.nd + k0;
   double* __restrict conductance = slots.conductance + k0;
   const PairChunkParams cp = uniform;
-  // Two loops: the geometry (three square roots and a division in one chain), then the rest
-  // of the law. Each loop is short enough for the core to overlap several vectors' latencies.
+  // Four loops: the geometry (three square roots and a division in one chain), the normal
+  // force and the spring, the Coulomb cut-back (a square root and a division), the rest.
+  // Each loop is short enough for the core to overlap several vectors' latencies.
 #pragma omp simd
   for (int l = 0; l < count; ++l) {
     PairLane<D> c;
@@ -442,7 +466,7 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     if constexpr (kPerPair) q = blk.params(l);
     pair_lane_spring<D>(c, q, dt);
     for (int a = 0; a < D; ++a) {
-      h_xi[a][l] = c.xi[a];  // stretched; the third loop cuts it back
+      h_xi[a][l] = c.xi[a];  // stretched; the last loop cuts it back
       blk.v_t[a][l] = c.v_t[a];
     }
     blk.f_n[l] = c.f_n;
@@ -459,12 +483,30 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   for (int l = 0; l < count; ++l) {
     PairLane<D> c;
     for (int a = 0; a < D; ++a) {
+      c.xi[a] = h_xi[a][l];
+      c.v_t[a] = blk.v_t[a][l];
+    }
+    c.a_c = blk.a_c[l];
+    c.sqrt_am = blk.sqrt_am[l];
+    c.f_n = blk.f_n[l];
+    PairChunkParams q = cp;
+    if constexpr (kPerPair) q = blk.params(l);
+    pair_lane_cutback<D>(c, q);
+    blk.slide[l] = c.slide;
+    blk.scale[l] = c.scale;
+  }
+#pragma omp simd
+  for (int l = 0; l < count; ++l) {
+    PairLane<D> c;
+    for (int a = 0; a < D; ++a) {
       c.n[a] = blk.n[a][l];
       c.xi[a] = h_xi[a][l];
       c.v_t[a] = blk.v_t[a][l];
     }
+    c.slide = blk.slide[l];
+    c.scale = blk.scale[l];
     const double r_i = blk.r_i[l], r_j = blk.r_j[l];
-    const bool touch = blk.touching[l] != 0.0;
+    const double on = blk.touching[l], off = 1.0 - on;  // 1 or 0
     c.delta = blk.delta[l];
     c.a_c = blk.a_c[l];
     c.sqrt_am = blk.sqrt_am[l];
@@ -486,30 +528,30 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     // a pair that is apart: empty history, nothing on the particles but the heat that
     // releasing its contact books (zero when it had no history)
     for (int a = 0; a < D; ++a) {
-      h_xi[a][l] = touch ? c.xi[a] : 0.0;
-      h_td[a][l] = touch ? c.tangential_damping[a] : 0.0;
-      blk.force[a][l] = touch ? c.force[a] : 0.0;
+      h_xi[a][l] = on * c.xi[a];
+      h_td[a][l] = on * c.tangential_damping[a];
+      blk.force[a][l] = on * c.force[a];
     }
-    h_st[l] = touch ? c.stiffness : 0.0;
-    h_nd[l] = touch ? c.normal_damping : 0.0;
+    h_st[l] = on * c.stiffness;
+    h_nd[l] = on * c.normal_damping;
     for (int s = 0; s < S; ++s) {
-      blk.torque_i[s][l] = touch ? r_i * c.lever[s] : 0.0;
-      blk.torque_j[s][l] = touch ? r_j * c.lever[s] : 0.0;
+      blk.torque_i[s][l] = on * r_i * c.lever[s];
+      blk.torque_j[s][l] = on * r_j * c.lever[s];
     }
-    const double g = touch ? c.conductance : 0.0;
+    const double g = on * c.conductance;
     conductance[l] = g;
     blk.conductance[l] = g;
     blk.heat_flow[l] = g * blk.temperature_drop[l];
-    const double slip = touch ? c.slip_heat : 0.0;
-    const double damp = touch ? c.damping_work : c.release_damping;
+    const double slip = on * c.slip_heat;
+    const double damp = on * c.damping_work + off * c.release_damping;
     const double heat = fh * slip + dh * damp;
     blk.heat_i[l] = share_i * heat;
     blk.heat_j[l] = (1.0 - share_i) * heat;
-    blk.elastic[l] = touch ? c.elastic : 0.0;
+    blk.elastic[l] = on * c.elastic;
     blk.friction[l] = slip;
     blk.damping[l] = damp;
-    blk.stiffness[l] = touch ? c.stiffness_work : c.release_stiffness;
-    blk.overlap_ratio[l] = touch ? c.delta / r_min : 0.0;
+    blk.stiffness[l] = on * c.stiffness_work + off * c.release_stiffness;
+    blk.overlap_ratio[l] = on * c.delta / r_min;
   }
 }
 
