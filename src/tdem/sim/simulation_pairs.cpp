@@ -14,6 +14,12 @@
 // vectorised path is tested against (tests/unit/test_pair_kernel.cpp,
 // tests/unit/test_threading.cpp).
 #include <omp.h>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+// GCC 12's AVX-512 shuffle intrinsics pass an undefined merge operand, which
+// -Wmaybe-uninitialized reports once they are inlined (a false positive)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include <algorithm>
 #include <limits>
@@ -87,6 +93,27 @@ struct BlockSums {
   double conductance = 0.0;    // the largest conductance [W/K]
 };
 
+#if defined(__AVX512F__)
+/// Transposes 8 x 8 doubles in registers: on return r[m][f] is what on entry was r[f][m].
+[[gnu::always_inline]] inline void transpose8(__m512d (&r)[8]) {
+  __m512d t[8], u[8];
+  for (int p = 0; p < 4; ++p) {  // pairs of fields, slot by slot: (r0[0] r1[0]) (r0[2] r1[2])..
+    t[2 * p] = _mm512_unpacklo_pd(r[2 * p], r[2 * p + 1]);
+    t[2 * p + 1] = _mm512_unpackhi_pd(r[2 * p], r[2 * p + 1]);
+  }
+  for (int h = 0; h < 2; ++h) {  // 128-bit lanes 0 and 2 (slots 0, 4 ...), 1 and 3
+    for (int o = 0; o < 2; ++o) {
+      u[4 * h + o] = _mm512_shuffle_f64x2(t[4 * h + o], t[4 * h + 2 + o], 0x88);
+      u[4 * h + 2 + o] = _mm512_shuffle_f64x2(t[4 * h + o], t[4 * h + 2 + o], 0xdd);
+    }
+  }
+  for (int m = 0; m < 4; ++m) {
+    r[m] = _mm512_shuffle_f64x2(u[m], u[4 + m], 0x88);
+    r[m + 4] = _mm512_shuffle_f64x2(u[m], u[4 + m], 0xdd);
+  }
+}
+#endif
+
 /// The third pass: the block's results into the part's accumulators (particle i at
 /// accumulators[i - lo]). Row i's sums stay in `ai` while the row lasts (`row`: its
 /// particle), partner j's are added one by one.
@@ -125,6 +152,49 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   }
   const std::uint32_t* __restrict offsets = slots.offsets;
   const std::uint32_t k_end = k0 + count;
+#if defined(__AVX512F__)
+  if constexpr (D == 3 && sizeof(Acc) == 8 * sizeof(double)) {
+    // 3D: an accumulator is one cache line of 8 doubles (f, torque, heat rate, heat), so
+    // each slot's two rows are transposed out of the block's columns, 8 slots at a time,
+    // and added with one vector operation each
+    double* sums_i = reinterpret_cast<double*>(&ai);
+    __m512d vi = _mm512_loadu_pd(sums_i);
+    for (int l0 = 0; l0 < count; l0 += 8) {  // (columns hold 64 slots: l0 + 8 <= 64)
+      const __m512d flow = _mm512_load_pd(blk.heat_flow + l0);
+      __m512d ri[8] = {_mm512_load_pd(blk.force[0] + l0),    _mm512_load_pd(blk.force[1] + l0),
+                       _mm512_load_pd(blk.force[2] + l0),    _mm512_load_pd(blk.torque_i[0] + l0),
+                       _mm512_load_pd(blk.torque_i[1] + l0), _mm512_load_pd(blk.torque_i[2] + l0),
+                       _mm512_sub_pd(_mm512_setzero_pd(), flow), _mm512_load_pd(blk.heat_i + l0)};
+      __m512d rj[8] = {_mm512_sub_pd(_mm512_setzero_pd(), ri[0]),
+                       _mm512_sub_pd(_mm512_setzero_pd(), ri[1]),
+                       _mm512_sub_pd(_mm512_setzero_pd(), ri[2]),
+                       _mm512_load_pd(blk.torque_j[0] + l0),
+                       _mm512_load_pd(blk.torque_j[1] + l0),
+                       _mm512_load_pd(blk.torque_j[2] + l0),
+                       flow,
+                       _mm512_load_pd(blk.heat_j + l0)};
+      transpose8(ri);
+      transpose8(rj);
+      const int m_end = std::min(8, count - l0);
+      for (int m = 0; m < m_end; ++m) {
+        const std::uint32_t k = k0 + l0 + m;
+        if (const std::uint32_t i = pair_row[k]; i != row) {  // a new row starts
+          double* a = reinterpret_cast<double*>(&acc[row - lo]);
+          _mm512_store_pd(a, _mm512_add_pd(_mm512_load_pd(a), vi));
+          vi = _mm512_setzero_pd();
+          row = i;
+        }
+        vi = _mm512_add_pd(vi, ri[m]);
+        double* aj = reinterpret_cast<double*>(&acc[partners[k] - lo]);
+        _mm512_store_pd(aj, _mm512_add_pd(_mm512_load_pd(aj), rj[m]));
+      }
+    }
+    _mm512_storeu_pd(sums_i, vi);
+    row_sums = ai;
+    sums = t;
+    return;
+  }
+#endif
   for (std::uint32_t i = pair_row[k0], k = k0; k < k_end; ++i) {
     if (i != row) {  // a new row starts
       acc[row - lo].add(ai);
