@@ -19,7 +19,12 @@ using namespace tdem;
 /// A dense, slightly compressed and shaken FCC packing of 2 materials in a box of 5 walls
 /// (open top, one hot wall), some particles held: every kernel path runs, contacts open
 /// and close.
-Simulation<3> dense_packing(int threads, bool reference_kernel = false, bool more_walls = false) {
+// `variant`: the packing as it is (two materials, a few held particles on the floor), or
+// one of the kinds of packing that take the pair kernel's other paths
+enum class Packing { held_and_two_materials, free_two_materials, free_one_material };
+
+Simulation<3> dense_packing(int threads, bool reference_kernel = false, bool more_walls = false,
+                            Packing variant = Packing::held_and_two_materials) {
   Simulation<3> sim;
   const int iron = sim.materials.add(validation::make_material("iron", 1e8, 0.29, 7800, 0.5, 0.3));
   const int steel = sim.materials.add(validation::make_material("steel", 2e8, 0.3, 7850, 0.6, 0.4));
@@ -34,11 +39,16 @@ Simulation<3> dense_packing(int threads, bool reference_kernel = false, bool mor
         if ((i + j + k) % 2) continue;
         const Vec3 x{
             {i * a / 2 + 1e-6 * u(rng), j * a / 2 + 1e-6 * u(rng), k * a / 2 + 1e-6 * u(rng)}};
-        const std::size_t p =
-            sim.particles.add(x, r * (1.0 + 0.01 * u(rng)), (i + k) % 3 == 0 ? steel : iron,
-                              300.0 + 400.0 * (k < 6) + 10.0 * u(rng));
+        const bool one_material = variant == Packing::free_one_material;
+        const std::size_t p = sim.particles.add(
+            x, r * (1.0 + 0.01 * u(rng)), (i + k) % 3 == 0 && !one_material ? steel : iron,
+            300.0 + 400.0 * (k < 6) + 10.0 * u(rng));
         sim.particles.v[p] = Vec3{{0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)}};
-        if (k == 0 && i % 4 == 0) sim.particles.flags[p] |= kFixedMotion;
+        if (variant == Packing::held_and_two_materials) {
+          if (k == 0 && i % 4 == 0) sim.particles.flags[p] |= kFixedMotion;
+        } else {  // spinning: the tangential law sees R_i w_i + R_j w_j
+          sim.particles.w[p] = Vec3{{50.0 * u(rng), 50.0 * u(rng), 50.0 * u(rng)}};
+        }
       }
   const double hi = (nx - 0.5) * a + 0.999e-3;
   auto wall = [&](Vec3 point, Vec3 normal) {
@@ -131,6 +141,22 @@ TEST(Threading, VectorisedKernelMatchesTheScalarReference) {
       EXPECT_GT(reference.walls.back().contacts, 0);  // the drum touches
       EXPECT_LT(reference.walls[1].heat, 0.0);        // the heated wall gave heat
     }
+  }
+}
+
+// Without held particles the 3D kernel gathers its inputs 8 slots at a time (transposed
+// records): against the scalar reference, with one material and with two (per-pair
+// constants), and spinning particles.
+TEST(Threading, VectorisedGatherMatchesTheScalarReference) {
+  for (Packing variant : {Packing::free_two_materials, Packing::free_one_material}) {
+    Simulation<3> reference = dense_packing(1, true, false, variant);
+    reference.run(200);
+    for (int threads : {1, 2}) {
+      Simulation<3> vectorised = dense_packing(threads, false, false, variant);
+      vectorised.run(200);
+      expect_same(reference, vectorised, 1e-9);
+    }
+    EXPECT_GT(reference.ledger().friction_heat, 0.0);  // the spins make the contacts slip
   }
 }
 

@@ -32,6 +32,27 @@ namespace tdem {
 
 namespace {
 
+#if defined(__AVX512F__)
+/// Transposes 8 x 8 doubles in registers: on return r[m][f] is what on entry was r[f][m].
+[[gnu::always_inline]] inline void transpose8(__m512d (&r)[8]) {
+  __m512d t[8], u[8];
+  for (int p = 0; p < 4; ++p) {  // pairs of fields, slot by slot: (r0[0] r1[0]) (r0[2] r1[2])..
+    t[2 * p] = _mm512_unpacklo_pd(r[2 * p], r[2 * p + 1]);
+    t[2 * p + 1] = _mm512_unpackhi_pd(r[2 * p], r[2 * p + 1]);
+  }
+  for (int h = 0; h < 2; ++h) {  // 128-bit lanes 0 and 2 (slots 0, 4 ...), 1 and 3
+    for (int o = 0; o < 2; ++o) {
+      u[4 * h + o] = _mm512_shuffle_f64x2(t[4 * h + o], t[4 * h + 2 + o], 0x88);
+      u[4 * h + 2 + o] = _mm512_shuffle_f64x2(t[4 * h + o], t[4 * h + 2 + o], 0xdd);
+    }
+  }
+  for (int m = 0; m < 4; ++m) {
+    r[m] = _mm512_shuffle_f64x2(u[m], u[4 + m], 0x88);
+    r[m + 4] = _mm512_shuffle_f64x2(u[m], u[4 + m], 0xdd);
+  }
+}
+#endif
+
 /// The first pass over slots [k0, k0 + count): what the law needs of the two particles of
 /// each slot, from their records into the block's input columns (scalar: a gather costs no
 /// less than its loads here, and the law's vector loop then reads only columns). Walks the
@@ -85,6 +106,75 @@ void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBl
   }
 }
 
+#if defined(__AVX512F__)
+/// gather_slots in 3D without held particles, 8 slots at a time: the records of the 8
+/// slots' particles i and j are loaded whole (x, R, v, T as one vector; spin and mass as
+/// half of one), transposed into fields over the slots, and combined with vector
+/// arithmetic; the block's input columns are then written 8 slots per store.
+template <bool kPerPair>
+void gather_slots_vector(const PairSlots<3>& slots, std::uint32_t k0, int count,
+                         PairBlock<3>& block) {
+  static_assert(sizeof(PairParticle<3>) == 12 * sizeof(double), "x R v T w m, packed");
+  PairBlock<3>* __restrict blk = &block;
+  const std::uint32_t* __restrict pair_row = slots.row;
+  const std::uint32_t* __restrict partners = slots.partner;
+  const double* __restrict hot = reinterpret_cast<const double*>(slots.particle);
+  // fields 8..11 of the records of slots m and m + 4 (spin, mass) as one vector, then
+  // gathered into columns: lanes (w0 w0 w2 w2 | w0 w0 w2 w2) of pairs of slots
+  const __m512i pick_even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
+  const __m512i pick_odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  auto tail_fields = [&](const std::uint32_t (&p)[8], __m512d (&col)[4]) {
+    __m512d z[4];
+    for (int m = 0; m < 4; ++m)
+      z[m] = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(hot + 12 * p[m] + 8)),
+                                _mm256_loadu_pd(hot + 12 * p[m + 4] + 8), 1);
+    const __m512d lo01 = _mm512_unpacklo_pd(z[0], z[1]), hi01 = _mm512_unpackhi_pd(z[0], z[1]);
+    const __m512d lo23 = _mm512_unpacklo_pd(z[2], z[3]), hi23 = _mm512_unpackhi_pd(z[2], z[3]);
+    col[0] = _mm512_permutex2var_pd(lo01, pick_even, lo23);  // w0
+    col[1] = _mm512_permutex2var_pd(hi01, pick_even, hi23);  // w1
+    col[2] = _mm512_permutex2var_pd(lo01, pick_odd, lo23);   // w2
+    col[3] = _mm512_permutex2var_pd(hi01, pick_odd, hi23);   // mass
+  };
+  for (int l0 = 0; l0 < count; l0 += 8) {  // (columns hold 64 slots: l0 + 8 <= 64)
+    std::uint32_t pi[8], pj[8];
+    for (int m = 0; m < 8; ++m) {
+      // slots past the chunk repeat its last one (their columns are not read)
+      const std::uint32_t k = k0 + static_cast<std::uint32_t>(std::min(l0 + m, count - 1));
+      pi[m] = pair_row[k];
+      pj[m] = partners[k];
+    }
+    __m512d a[8], b[8], wa[4], wb[4];  // i: x R v T, w m; j: the same
+    for (int m = 0; m < 8; ++m) {
+      a[m] = _mm512_loadu_pd(hot + 12 * pi[m]);
+      b[m] = _mm512_loadu_pd(hot + 12 * pj[m]);
+    }
+    transpose8(a);
+    transpose8(b);
+    tail_fields(pi, wa);
+    tail_fields(pj, wb);
+    for (int c = 0; c < 3; ++c) {
+      _mm512_store_pd(blk->d[c] + l0, _mm512_sub_pd(b[c], a[c]));
+      _mm512_store_pd(blk->v_rel[c] + l0, _mm512_sub_pd(a[4 + c], b[4 + c]));
+      _mm512_store_pd(blk->w_lever[c] + l0,
+                      _mm512_fmadd_pd(a[3], wa[c], _mm512_mul_pd(b[3], wb[c])));
+    }
+    _mm512_store_pd(blk->r_i + l0, a[3]);
+    _mm512_store_pd(blk->r_j + l0, b[3]);
+    _mm512_store_pd(blk->m_num + l0, _mm512_mul_pd(wa[3], wb[3]));
+    _mm512_store_pd(blk->m_den + l0, _mm512_add_pd(wa[3], wb[3]));
+    _mm512_store_pd(blk->temperature_drop + l0, _mm512_sub_pd(a[7], b[7]));
+  }
+  if constexpr (kPerPair) {
+    const int* __restrict material = slots.material;
+    const int n_mat = slots.n_mat;
+    for (int l = 0; l < count; ++l) {
+      const std::uint32_t k = k0 + static_cast<std::uint32_t>(l);
+      blk->set_params(l, slots.table[material[pair_row[k]] * n_mat + material[partners[k]]]);
+    }
+  }
+}
+#endif
+
 /// A thread's sums over the blocks it has scattered.
 struct BlockSums {
   double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;  // [J]
@@ -93,26 +183,6 @@ struct BlockSums {
   double conductance = 0.0;    // the largest conductance [W/K]
 };
 
-#if defined(__AVX512F__)
-/// Transposes 8 x 8 doubles in registers: on return r[m][f] is what on entry was r[f][m].
-[[gnu::always_inline]] inline void transpose8(__m512d (&r)[8]) {
-  __m512d t[8], u[8];
-  for (int p = 0; p < 4; ++p) {  // pairs of fields, slot by slot: (r0[0] r1[0]) (r0[2] r1[2])..
-    t[2 * p] = _mm512_unpacklo_pd(r[2 * p], r[2 * p + 1]);
-    t[2 * p + 1] = _mm512_unpackhi_pd(r[2 * p], r[2 * p + 1]);
-  }
-  for (int h = 0; h < 2; ++h) {  // 128-bit lanes 0 and 2 (slots 0, 4 ...), 1 and 3
-    for (int o = 0; o < 2; ++o) {
-      u[4 * h + o] = _mm512_shuffle_f64x2(t[4 * h + o], t[4 * h + 2 + o], 0x88);
-      u[4 * h + 2 + o] = _mm512_shuffle_f64x2(t[4 * h + o], t[4 * h + 2 + o], 0xdd);
-    }
-  }
-  for (int m = 0; m < 4; ++m) {
-    r[m] = _mm512_shuffle_f64x2(u[m], u[4 + m], 0x88);
-    r[m + 4] = _mm512_shuffle_f64x2(u[m], u[4 + m], 0xdd);
-  }
-}
-#endif
 
 /// The third pass: the block's results into the part's accumulators (particle i at
 /// accumulators[i - lo]). Row i's sums stay in `ai` while the row lasts (`row`: its
@@ -345,7 +415,12 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
       for (std::uint32_t k0 = k_begin; k0 < k_end; k0 += kPairChunk) {
         const int count = static_cast<int>(std::min<std::uint32_t>(kPairChunk, k_end - k0));
         // the law on every slot of the chunk; results kept where the pair touches
-        gather_slots<D, kPerPair, kAnyFixed>(slots, k0, count, blk);
+#if defined(__AVX512F__)
+        if constexpr (D == 3 && !kAnyFixed)
+          gather_slots_vector<kPerPair>(slots, k0, count, blk);
+        else
+#endif
+          gather_slots<D, kPerPair, kAnyFixed>(slots, k0, count, blk);
         evaluate_slots<D, kPerPair>(slots, k0, count, cp, fh, dh, dt, blk);
         scatter_slots<D>(slots, k0, count, blk, acc, lo, ai, row, sums);
       }
