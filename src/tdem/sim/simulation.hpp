@@ -202,7 +202,7 @@ class Simulation {
     return in;
   }
   /// What a force evaluation adds to a particle (one buffer per part and per wall).
-  struct alignas(D == 3 ? 64 : 8) Acc {  // (one cache line in 3D)
+  struct alignas(64) Acc {  // (one cache line: 8 doubles in 3D, 5 and padding in 2D)
     Vec<D> f;
     Spin<D> torque;
     double heat_rate;

@@ -107,23 +107,25 @@ void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBl
 }
 
 #if defined(__AVX512F__)
-/// gather_slots in 3D without held particles, 8 slots at a time: the records of the 8
-/// slots' particles i and j are loaded whole (x, R, v, T as one vector; spin and mass as
-/// half of one), transposed into fields over the slots, and combined with vector
-/// arithmetic; the block's input columns are then written 8 slots per store.
-template <bool kPerPair>
-void gather_slots_vector(const PairSlots<3>& slots, std::uint32_t k0, int count,
-                         PairBlock<3>& block) {
-  static_assert(sizeof(PairParticle<3>) == 12 * sizeof(double), "x R v T w m, packed");
-  PairBlock<3>* __restrict blk = &block;
+/// gather_slots without held particles, 8 slots at a time: the records of the 8 slots'
+/// particles i and j are loaded whole (2D: one vector, x R v T w m; 3D: x R v T as one
+/// vector, spin and mass as half of one), transposed into fields over the slots, and
+/// combined with vector arithmetic; the block's input columns are written 8 slots per store.
+template <int D, bool kPerPair>
+void gather_slots_vector(const PairSlots<D>& slots, std::uint32_t k0, int count,
+                         PairBlock<D>& block) {
+  constexpr int kFields = D == 3 ? 12 : 8;  // doubles per record
+  static_assert(sizeof(PairParticle<D>) == kFields * sizeof(double), "x R v T w m, packed");
+  constexpr int kR = D, kV = D + 1, kT = 2 * D + 1;  // field offsets of R, v, T
+  PairBlock<D>* __restrict blk = &block;
   const std::uint32_t* __restrict pair_row = slots.row;
   const std::uint32_t* __restrict partners = slots.partner;
   const double* __restrict hot = reinterpret_cast<const double*>(slots.particle);
-  // fields 8..11 of the records of slots m and m + 4 (spin, mass) as one vector, then
-  // gathered into columns: lanes (w0 w0 w2 w2 | w0 w0 w2 w2) of pairs of slots
+  // 3D: fields 8..11 (spin, mass) of the records of slots m and m + 4 as one vector, then
+  // gathered into columns from lanes (w0 w0 w2 w2 | w0 w0 w2 w2) of pairs of slots
   const __m512i pick_even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
   const __m512i pick_odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
-  auto tail_fields = [&](const std::uint32_t (&p)[8], __m512d (&col)[4]) {
+  auto spin_and_mass = [&](const std::uint32_t (&p)[8], __m512d (&col)[4]) {
     __m512d z[4];
     for (int m = 0; m < 4; ++m)
       z[m] = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(hot + 12 * p[m] + 8)),
@@ -143,26 +145,36 @@ void gather_slots_vector(const PairSlots<3>& slots, std::uint32_t k0, int count,
       pi[m] = pair_row[k];
       pj[m] = partners[k];
     }
-    __m512d a[8], b[8], wa[4], wb[4];  // i: x R v T, w m; j: the same
+    __m512d a[8], b[8];  // the first 8 fields of i's and of j's records
+    __m512d wa[kSpinComponents<D> + 1], wb[kSpinComponents<D> + 1];  // spin, mass
     for (int m = 0; m < 8; ++m) {
-      a[m] = _mm512_loadu_pd(hot + 12 * pi[m]);
-      b[m] = _mm512_loadu_pd(hot + 12 * pj[m]);
+      a[m] = _mm512_loadu_pd(hot + kFields * pi[m]);
+      b[m] = _mm512_loadu_pd(hot + kFields * pj[m]);
     }
     transpose8(a);
     transpose8(b);
-    tail_fields(pi, wa);
-    tail_fields(pj, wb);
-    for (int c = 0; c < 3; ++c) {
-      _mm512_store_pd(blk->d[c] + l0, _mm512_sub_pd(b[c], a[c]));
-      _mm512_store_pd(blk->v_rel[c] + l0, _mm512_sub_pd(a[4 + c], b[4 + c]));
-      _mm512_store_pd(blk->w_lever[c] + l0,
-                      _mm512_fmadd_pd(a[3], wa[c], _mm512_mul_pd(b[3], wb[c])));
+    if constexpr (D == 3) {
+      spin_and_mass(pi, wa);
+      spin_and_mass(pj, wb);
+    } else {
+      wa[0] = a[6];
+      wa[1] = a[7];
+      wb[0] = b[6];
+      wb[1] = b[7];
     }
-    _mm512_store_pd(blk->r_i + l0, a[3]);
-    _mm512_store_pd(blk->r_j + l0, b[3]);
-    _mm512_store_pd(blk->m_num + l0, _mm512_mul_pd(wa[3], wb[3]));
-    _mm512_store_pd(blk->m_den + l0, _mm512_add_pd(wa[3], wb[3]));
-    _mm512_store_pd(blk->temperature_drop + l0, _mm512_sub_pd(a[7], b[7]));
+    for (int c = 0; c < D; ++c) {
+      _mm512_store_pd(blk->d[c] + l0, _mm512_sub_pd(b[c], a[c]));
+      _mm512_store_pd(blk->v_rel[c] + l0, _mm512_sub_pd(a[kV + c], b[kV + c]));
+    }
+    for (int c = 0; c < kSpinComponents<D>; ++c)
+      _mm512_store_pd(blk->w_lever[c] + l0,
+                      _mm512_fmadd_pd(a[kR], wa[c], _mm512_mul_pd(b[kR], wb[c])));
+    constexpr int kM = kSpinComponents<D>;
+    _mm512_store_pd(blk->r_i + l0, a[kR]);
+    _mm512_store_pd(blk->r_j + l0, b[kR]);
+    _mm512_store_pd(blk->m_num + l0, _mm512_mul_pd(wa[kM], wb[kM]));
+    _mm512_store_pd(blk->m_den + l0, _mm512_add_pd(wa[kM], wb[kM]));
+    _mm512_store_pd(blk->temperature_drop + l0, _mm512_sub_pd(a[kT], b[kT]));
   }
   if constexpr (kPerPair) {
     const int* __restrict material = slots.material;
@@ -223,26 +235,30 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   const std::uint32_t* __restrict offsets = slots.offsets;
   const std::uint32_t k_end = k0 + count;
 #if defined(__AVX512F__)
-  if constexpr (D == 3 && sizeof(Acc) == 8 * sizeof(double)) {
-    // 3D: an accumulator is one cache line of 8 doubles (f, torque, heat rate, heat), so
-    // each slot's two rows are transposed out of the block's columns, 8 slots at a time,
-    // and added with one vector operation each
+  if constexpr (sizeof(Acc) == 8 * sizeof(double)) {
+    // An accumulator is one cache line of 8 doubles: f, torque, heat rate, heat (in 2D 5 of
+    // them and padding). Each slot's two rows are transposed out of the block's columns, 8
+    // slots at a time, and added with one vector operation each.
+    constexpr int W = D + kSpinComponents<D> + 2;  // doubles used
+    const __m512d zero = _mm512_setzero_pd();
     double* sums_i = reinterpret_cast<double*>(&ai);
     __m512d vi = _mm512_loadu_pd(sums_i);
     for (int l0 = 0; l0 < count; l0 += 8) {  // (columns hold 64 slots: l0 + 8 <= 64)
       const __m512d flow = _mm512_load_pd(blk.heat_flow + l0);
-      __m512d ri[8] = {_mm512_load_pd(blk.force[0] + l0),    _mm512_load_pd(blk.force[1] + l0),
-                       _mm512_load_pd(blk.force[2] + l0),    _mm512_load_pd(blk.torque_i[0] + l0),
-                       _mm512_load_pd(blk.torque_i[1] + l0), _mm512_load_pd(blk.torque_i[2] + l0),
-                       _mm512_sub_pd(_mm512_setzero_pd(), flow), _mm512_load_pd(blk.heat_i + l0)};
-      __m512d rj[8] = {_mm512_sub_pd(_mm512_setzero_pd(), ri[0]),
-                       _mm512_sub_pd(_mm512_setzero_pd(), ri[1]),
-                       _mm512_sub_pd(_mm512_setzero_pd(), ri[2]),
-                       _mm512_load_pd(blk.torque_j[0] + l0),
-                       _mm512_load_pd(blk.torque_j[1] + l0),
-                       _mm512_load_pd(blk.torque_j[2] + l0),
-                       flow,
-                       _mm512_load_pd(blk.heat_j + l0)};
+      __m512d ri[8], rj[8];
+      for (int a = 0; a < D; ++a) {
+        ri[a] = _mm512_load_pd(blk.force[a] + l0);
+        rj[a] = _mm512_sub_pd(zero, ri[a]);
+      }
+      for (int c = 0; c < kSpinComponents<D>; ++c) {
+        ri[D + c] = _mm512_load_pd(blk.torque_i[c] + l0);
+        rj[D + c] = _mm512_load_pd(blk.torque_j[c] + l0);
+      }
+      ri[W - 2] = _mm512_sub_pd(zero, flow);
+      rj[W - 2] = flow;
+      ri[W - 1] = _mm512_load_pd(blk.heat_i + l0);
+      rj[W - 1] = _mm512_load_pd(blk.heat_j + l0);
+      for (int c = W; c < 8; ++c) ri[c] = rj[c] = zero;  // (2D: the padding gets 0)
       transpose8(ri);
       transpose8(rj);
       const int m_end = std::min(8, count - l0);
@@ -251,7 +267,7 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
         if (const std::uint32_t i = pair_row[k]; i != row) {  // a new row starts
           double* a = reinterpret_cast<double*>(&acc[row - lo]);
           _mm512_store_pd(a, _mm512_add_pd(_mm512_load_pd(a), vi));
-          vi = _mm512_setzero_pd();
+          vi = zero;
           row = i;
         }
         vi = _mm512_add_pd(vi, ri[m]);
@@ -416,8 +432,8 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
         const int count = static_cast<int>(std::min<std::uint32_t>(kPairChunk, k_end - k0));
         // the law on every slot of the chunk; results kept where the pair touches
 #if defined(__AVX512F__)
-        if constexpr (D == 3 && !kAnyFixed)
-          gather_slots_vector<kPerPair>(slots, k0, count, blk);
+        if constexpr (!kAnyFixed)
+          gather_slots_vector<D, kPerPair>(slots, k0, count, blk);
         else
 #endif
           gather_slots<D, kPerPair, kAnyFixed>(slots, k0, count, blk);
