@@ -10,6 +10,7 @@
 
 #include "tdem/sim/simulation.hpp"
 #include "tdem/validation/scenes.hpp"
+#include "test_run_compare.hpp"
 
 namespace {
 
@@ -31,8 +32,8 @@ Simulation<2> disk_packing(int threads, bool reference_kernel, Variant variant) 
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      const Vec2 x{{(i + 0.5 * (j % 2)) * d + 1e-6 * u(rng),
-                    j * d * std::sqrt(3.0) / 2.0 + 1e-6 * u(rng)}};
+      const Vec2 x{
+          {(i + 0.5 * (j % 2)) * d + 1e-6 * u(rng), j * d * std::sqrt(3.0) / 2.0 + 1e-6 * u(rng)}};
       const int material = variant.two_materials && (i + j) % 3 == 0 ? steel : iron;
       const std::size_t p = sim.particles.add(x, r * (1.0 + 0.01 * u(rng)), material,
                                               300.0 + 400.0 * (j < 8) + 10.0 * u(rng));
@@ -61,34 +62,13 @@ Simulation<2> disk_packing(int threads, bool reference_kernel, Variant variant) 
 }
 
 void expect_same(const Simulation<2>& a, const Simulation<2>& b, double rel) {
-  const auto& pa = a.particles;
-  const auto& pb = b.particles;
-  ASSERT_EQ(pa.size(), pb.size());
-  for (std::size_t i = 0; i < pa.size(); ++i) {
-    for (int k = 0; k < 2; ++k) {
-      ASSERT_NEAR(pa.x[i][k], pb.x[i][k], 1e-3 * rel) << i;  // lengths ~ 1 mm
-      ASSERT_NEAR(pa.v[i][k], pb.v[i][k], 0.05 * rel) << i;  // speeds ~ 0.05 m/s
-    }
-    ASSERT_NEAR(pa.w[i], pb.w[i], 100.0 * rel) << i;
-    ASSERT_NEAR(pa.temperature[i], pb.temperature[i], 700.0 * rel) << i;
-  }
-  const EnergyLedger la = a.ledger(), lb = b.ledger();
-  const double scale = std::abs(la.gravitational) + std::abs(la.elastic) + std::abs(la.kinetic);
-  EXPECT_NEAR(la.kinetic, lb.kinetic, scale * rel);
-  EXPECT_NEAR(la.elastic, lb.elastic, scale * rel);
-  EXPECT_NEAR(la.heat_particles, lb.heat_particles, scale * rel);
-  EXPECT_NEAR(la.friction_heat, lb.friction_heat, scale * rel);
-  EXPECT_NEAR(la.damping_heat, lb.damping_heat, scale * rel);
-  EXPECT_NEAR(la.mindlin_work, lb.mindlin_work, scale * rel);
-  EXPECT_NEAR(a.closure_error(), b.closure_error(), scale * rel);
-  EXPECT_EQ(a.stats().particle_contacts, b.stats().particle_contacts);
-  EXPECT_EQ(a.stats().wall_contacts, b.stats().wall_contacts);
+  test::expect_same_run(a, b, rel);
 }
 
 TEST(PairKernel2d, VectorisedPathsMatchTheScalarReference) {
   for (Variant variant : {Variant{false, false}, Variant{false, true}, Variant{true, true}}) {
-    SCOPED_TRACE(testing::Message() << "held " << variant.held << ", two materials "
-                                    << variant.two_materials);
+    SCOPED_TRACE(testing::Message()
+                 << "held " << variant.held << ", two materials " << variant.two_materials);
     Simulation<2> reference = disk_packing(1, true, variant);
     ASSERT_GT(reference.stats().particle_contacts, 3000);  // of ~4,600 neighbour pairs
     reference.run(300);

@@ -11,6 +11,7 @@
 
 #include "tdem/sim/simulation.hpp"
 #include "tdem/validation/scenes.hpp"
+#include "test_run_compare.hpp"
 
 namespace {
 
@@ -40,9 +41,9 @@ Simulation<3> dense_packing(int threads, bool reference_kernel = false, bool mor
         const Vec3 x{
             {i * a / 2 + 1e-6 * u(rng), j * a / 2 + 1e-6 * u(rng), k * a / 2 + 1e-6 * u(rng)}};
         const bool one_material = variant == Packing::free_one_material;
-        const std::size_t p = sim.particles.add(
-            x, r * (1.0 + 0.01 * u(rng)), (i + k) % 3 == 0 && !one_material ? steel : iron,
-            300.0 + 400.0 * (k < 6) + 10.0 * u(rng));
+        const std::size_t p = sim.particles.add(x, r * (1.0 + 0.01 * u(rng)),
+                                                (i + k) % 3 == 0 && !one_material ? steel : iron,
+                                                300.0 + 400.0 * (k < 6) + 10.0 * u(rng));
         sim.particles.v[p] = Vec3{{0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)}};
         if (variant == Packing::held_and_two_materials) {
           if (k == 0 && i % 4 == 0) sim.particles.flags[p] |= kFixedMotion;
@@ -85,29 +86,7 @@ Simulation<3> dense_packing(int threads, bool reference_kernel = false, bool mor
 }
 
 void expect_same(const Simulation<3>& a, const Simulation<3>& b, double rel) {
-  const auto& pa = a.particles;
-  const auto& pb = b.particles;
-  ASSERT_EQ(pa.size(), pb.size());
-  for (std::size_t i = 0; i < pa.size(); ++i)
-    for (int d = 0; d < 3; ++d) {
-      ASSERT_NEAR(pa.x[i][d], pb.x[i][d], 1e-3 * rel) << i;  // lengths ~ 1 mm
-      ASSERT_NEAR(pa.v[i][d], pb.v[i][d], 0.05 * rel) << i;  // speeds ~ 0.05 m/s
-      ASSERT_NEAR(pa.w[i][d], pb.w[i][d], 100.0 * rel) << i;
-      ASSERT_NEAR(pa.temperature[i], pb.temperature[i], 700.0 * rel) << i;
-    }
-  const EnergyLedger la = a.ledger(), lb = b.ledger();
-  const double scale = std::abs(la.gravitational) + std::abs(la.elastic) + std::abs(la.kinetic);
-  EXPECT_NEAR(la.kinetic, lb.kinetic, scale * rel);
-  EXPECT_NEAR(la.elastic, lb.elastic, scale * rel);
-  EXPECT_NEAR(la.heat_particles, lb.heat_particles, scale * rel);
-  EXPECT_NEAR(la.heat_walls, lb.heat_walls, scale * rel);
-  EXPECT_NEAR(la.dissipated, lb.dissipated, scale * rel);
-  EXPECT_NEAR(la.friction_heat, lb.friction_heat, scale * rel);
-  EXPECT_NEAR(la.damping_heat, lb.damping_heat, scale * rel);
-  EXPECT_NEAR(la.mindlin_work, lb.mindlin_work, scale * rel);
-  EXPECT_NEAR(a.closure_error(), b.closure_error(), scale * rel);
-  EXPECT_EQ(a.stats().particle_contacts, b.stats().particle_contacts);
-  EXPECT_EQ(a.stats().wall_contacts, b.stats().wall_contacts);
+  test::expect_same_run(a, b, rel);
 }
 
 TEST(Threading, OneAndSeveralThreadsAgreeToRoundOff) {

@@ -1,18 +1,21 @@
 // Simulation<D>::pair_kernel: the particle-particle contacts of one force evaluation.
 //
 // The half list is walked in chunks of kPairChunk consecutive slots, three passes per chunk,
-// all in the L1 cache. gather_slots (scalar, row by row) copies what the law needs of the
-// two particles of each slot from their packed records into the chunk's PairBlock.
-// evaluate_slots (pair_chunk.hpp: three vector loops) evaluates the law for every slot,
-// touching or not, reading and writing the slot's history columns in place and keeping the
-// results of the touching ones (a pair that is apart gets empty history and books what
-// releasing its contact costs). scatter_slots adds the block to the part's accumulators:
-// row i's sums stay in registers while the row lasts, partner j's are added one by one.
-// With several threads the rows are split into parts that the threads take as they come
-// free (Simulation::kPartsPerThread). Rolling resistance (or SimParams::reference_pair_kernel)
+// all in the L1 cache. The gather copies what the law needs of the two particles of each
+// slot from their packed records into the chunk's PairBlock: with AVX-512 and no held
+// particle 8 slots at a time, the records loaded whole and transposed in registers
+// (gather_slots_vector), otherwise scalar, row by row (gather_slots). evaluate_slots
+// (pair_chunk.hpp: four vector loops) evaluates the law for every slot, touching or not,
+// reading and writing the slot's history columns in place and keeping the results of the
+// touching ones (a pair that is apart gets empty history and books what releasing its
+// contact costs). scatter_slots adds the block to the part's accumulators: row i's sums stay
+// in registers while the row lasts, partner j's are added slot by slot (with AVX-512 as
+// whole accumulator rows transposed out of the block's columns). With several threads the
+// rows are split into parts that the threads take as they come free
+// (Simulation::kPartsPerThread). Rolling resistance (or SimParams::reference_pair_kernel)
 // takes the fused scalar loop over evaluate_contact (pair_kernel_reference), the reference the
-// vectorised path is tested against (tests/unit/test_pair_kernel.cpp,
-// tests/unit/test_threading.cpp).
+// vectorised paths are tested against (tests/unit/test_pair_kernel.cpp,
+// tests/unit/test_threading.cpp, tests/unit/test_pair_kernel_2d.cpp).
 #include <omp.h>
 #if defined(__AVX512F__)
 #include <immintrin.h>
@@ -54,9 +57,9 @@ namespace {
 #endif
 
 /// The first pass over slots [k0, k0 + count): what the law needs of the two particles of
-/// each slot, from their records into the block's input columns (scalar: a gather costs no
-/// less than its loads here, and the law's vector loop then reads only columns). Walks the
-/// rows the slots belong to, so that particle i is read once per row.
+/// each slot, from their records into the block's input columns, scalar (with held
+/// particles, or without AVX-512; gather_slots_vector otherwise). Walks the rows the slots
+/// belong to, so that particle i is read once per row.
 template <int D, bool kPerPair, bool kAnyFixed>
 void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBlock<D>& block) {
   constexpr int S = kSpinComponents<D>;
@@ -125,7 +128,7 @@ void gather_slots_vector(const PairSlots<D>& slots, std::uint32_t k0, int count,
   // gathered into columns from lanes (w0 w0 w2 w2 | w0 w0 w2 w2) of pairs of slots
   const __m512i pick_even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
   const __m512i pick_odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
-  auto spin_and_mass = [&](const std::uint32_t (&p)[8], __m512d (&col)[4]) {
+  auto spin_and_mass = [&](const std::uint32_t(&p)[8], __m512d(&col)[4]) {
     __m512d z[4];
     for (int m = 0; m < 4; ++m)
       z[m] = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(hot + 12 * p[m] + 8)),
@@ -194,7 +197,6 @@ struct BlockSums {
   double overlap_ratio = 0.0;  // the largest delta / min(R_i, R_j)
   double conductance = 0.0;    // the largest conductance [W/K]
 };
-
 
 /// The third pass: the block's results into the part's accumulators (particle i at
 /// accumulators[i - lo]). Row i's sums stay in `ai` while the row lasts (`row`: its

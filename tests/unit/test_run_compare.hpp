@@ -1,0 +1,47 @@
+#pragma once
+// Two runs of the same scene compared to a relative tolerance `rel`: positions, velocities,
+// spins and temperatures particle by particle, the energy ledger and the contact counts
+// (test_threading.cpp: threads and kernels in 3D; test_pair_kernel_2d.cpp: kernels in 2D).
+// The scales are those of the test scenes: lengths ~1 mm, speeds ~0.05 m/s, spins ~100
+// rad/s, temperatures ~700 K.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tdem/sim/simulation.hpp"
+
+namespace tdem::test {
+
+template <int D>
+void expect_same_run(const Simulation<D>& a, const Simulation<D>& b, double rel) {
+  const auto& pa = a.particles;
+  const auto& pb = b.particles;
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    for (int d = 0; d < D; ++d) {
+      ASSERT_NEAR(pa.x[i][d], pb.x[i][d], 1e-3 * rel) << i;
+      ASSERT_NEAR(pa.v[i][d], pb.v[i][d], 0.05 * rel) << i;
+    }
+    if constexpr (D == 3) {
+      for (int d = 0; d < 3; ++d) ASSERT_NEAR(pa.w[i][d], pb.w[i][d], 100.0 * rel) << i;
+    } else {
+      ASSERT_NEAR(pa.w[i], pb.w[i], 100.0 * rel) << i;
+    }
+    ASSERT_NEAR(pa.temperature[i], pb.temperature[i], 700.0 * rel) << i;
+  }
+  const EnergyLedger la = a.ledger(), lb = b.ledger();
+  const double scale = std::abs(la.gravitational) + std::abs(la.elastic) + std::abs(la.kinetic);
+  EXPECT_NEAR(la.kinetic, lb.kinetic, scale * rel);
+  EXPECT_NEAR(la.elastic, lb.elastic, scale * rel);
+  EXPECT_NEAR(la.heat_particles, lb.heat_particles, scale * rel);
+  EXPECT_NEAR(la.heat_walls, lb.heat_walls, scale * rel);
+  EXPECT_NEAR(la.dissipated, lb.dissipated, scale * rel);
+  EXPECT_NEAR(la.friction_heat, lb.friction_heat, scale * rel);
+  EXPECT_NEAR(la.damping_heat, lb.damping_heat, scale * rel);
+  EXPECT_NEAR(la.mindlin_work, lb.mindlin_work, scale * rel);
+  EXPECT_NEAR(a.closure_error(), b.closure_error(), scale * rel);
+  EXPECT_EQ(a.stats().particle_contacts, b.stats().particle_contacts);
+  EXPECT_EQ(a.stats().wall_contacts, b.stats().wall_contacts);
+}
+
+}  // namespace tdem::test
