@@ -51,19 +51,11 @@ Simulation<2> disk_packing(int threads, bool reference_kernel, Variant variant) 
   wall(Vec2{{-0.999e-3, 0}}, Vec2{{1, 0}});
   wall(Vec2{{(nx - 0.5) * d + 0.999e-3, 0}}, Vec2{{-1, 0}});
   wall(Vec2{{0, -0.999e-3}}, Vec2{{0, 1}});
-  sim.params.dt = 2e-7;
-  sim.params.gravity = Vec2{{0, -9.81}};
-  sim.params.skin = 2e-4;
-  sim.params.damping_heat = true;
-  sim.params.threads = threads;
-  sim.params.reference_pair_kernel = reference_kernel;
-  sim.setup();
+  test::finish_kernel_test_scene(sim, threads, reference_kernel);
   return sim;
 }
 
-void expect_same(const Simulation<2>& a, const Simulation<2>& b, double rel) {
-  test::expect_same_run(a, b, rel);
-}
+using test::expect_same_run;
 
 TEST(PairKernel2d, VectorisedPathsMatchTheScalarReference) {
   for (Variant variant : {Variant{false, false}, Variant{false, true}, Variant{true, true}}) {
@@ -75,7 +67,7 @@ TEST(PairKernel2d, VectorisedPathsMatchTheScalarReference) {
     for (int threads : {1, 2}) {
       Simulation<2> vectorised = disk_packing(threads, false, variant);
       vectorised.run(300);
-      expect_same(reference, vectorised, 1e-9);
+      expect_same_run(reference, vectorised, 1e-9);
     }
     // the run did something: the spins make contacts slip, the damping heats
     EXPECT_GT(reference.ledger().friction_heat, 0.0);

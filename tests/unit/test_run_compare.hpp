@@ -1,9 +1,13 @@
 #pragma once
-// Two runs of the same scene compared to a relative tolerance `rel`: positions, velocities,
-// spins and temperatures particle by particle, the energy ledger and the contact counts
-// (test_threading.cpp: threads and kernels in 3D; test_pair_kernel_2d.cpp: kernels in 2D).
-// The scales are those of the test scenes: lengths ~1 mm, speeds ~0.05 m/s, spins ~100
-// rad/s, temperatures ~700 K.
+// The whole-run kernel tests (test_threading.cpp: threads and kernels in 3D;
+// test_pair_kernel_2d.cpp: kernels in 2D): their scenes' common settings, and two runs of
+// the same scene compared to a relative tolerance `rel` (positions, velocities, spins and
+// temperatures particle by particle, the energy ledger and the contact counts). The scales
+// are those of the test scenes: lengths ~1 mm, speeds ~0.05 m/s, spins ~100 rad/s,
+// temperatures ~700 K. The tests compare at rel = 1e-9: well above the round-off by which
+// the scalar and vector kernels (or thread counts) differ after a few hundred steps, and far
+// below what a wrong term in a kernel gives (each deliberately broken transpose or
+// selection tried failed these tests).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +15,22 @@
 #include "tdem/sim/simulation.hpp"
 
 namespace tdem::test {
+
+/// The settings the kernel tests' scenes share, then setup(): dt 2e-7 s, gravity along -y in 2D and
+/// -z in 3D, skin 0.2 mm, damping heat on, `threads` engine threads, and the scalar reference
+/// kernel or the vector one.
+template <int D>
+void finish_kernel_test_scene(Simulation<D>& sim, int threads, bool reference_kernel) {
+  sim.params.dt = 2e-7;
+  Vec<D> g{};
+  g[D - 1] = -9.81;  // [m/s^2]
+  sim.params.gravity = g;
+  sim.params.skin = 2e-4;
+  sim.params.damping_heat = true;
+  sim.params.threads = threads;
+  sim.params.reference_pair_kernel = reference_kernel;
+  sim.setup();
+}
 
 template <int D>
 void expect_same_run(const Simulation<D>& a, const Simulation<D>& b, double rel) {

@@ -75,19 +75,11 @@ Simulation<3> dense_packing(int threads, bool reference_kernel = false, bool mor
     drum->kind = WallKind::cylinder;
     drum->radius = std::sqrt(2.0) * 0.5 * (nx - 0.5) * a + r - 3e-6;
   }
-  sim.params.dt = 2e-7;
-  sim.params.gravity = Vec3{{0, 0, -9.81}};
-  sim.params.skin = 2e-4;
-  sim.params.damping_heat = true;
-  sim.params.threads = threads;
-  sim.params.reference_pair_kernel = reference_kernel;
-  sim.setup();
+  test::finish_kernel_test_scene(sim, threads, reference_kernel);
   return sim;
 }
 
-void expect_same(const Simulation<3>& a, const Simulation<3>& b, double rel) {
-  test::expect_same_run(a, b, rel);
-}
+using test::expect_same_run;
 
 TEST(Threading, OneAndSeveralThreadsAgreeToRoundOff) {
   Simulation<3> serial = dense_packing(1);
@@ -97,7 +89,7 @@ TEST(Threading, OneAndSeveralThreadsAgreeToRoundOff) {
   for (int threads : {2, 3}) {
     Simulation<3> parallel = dense_packing(threads);
     parallel.run(400);
-    expect_same(serial, parallel, 1e-9);
+    expect_same_run(serial, parallel, 1e-9);
   }
   // the run did something: contacts opened and heat was made
   EXPECT_GT(serial.ledger().friction_heat + serial.ledger().damping_heat, 0.0);
@@ -113,7 +105,7 @@ TEST(Threading, VectorisedKernelMatchesTheScalarReference) {
     for (int threads : {1, 2}) {
       Simulation<3> vectorised = dense_packing(threads, false, more_walls);
       vectorised.run(400);
-      expect_same(reference, vectorised, 1e-9);
+      expect_same_run(reference, vectorised, 1e-9);
     }
     EXPECT_NE(reference.ledger().mindlin_work, 0.0);  // tangential stiffness changed work
     if (more_walls) {
@@ -133,7 +125,7 @@ TEST(Threading, VectorisedGatherMatchesTheScalarReference) {
     for (int threads : {1, 2}) {
       Simulation<3> vectorised = dense_packing(threads, false, false, variant);
       vectorised.run(200);
-      expect_same(reference, vectorised, 1e-9);
+      expect_same_run(reference, vectorised, 1e-9);
     }
     EXPECT_GT(reference.ledger().friction_heat, 0.0);  // the spins make the contacts slip
   }
@@ -143,7 +135,7 @@ TEST(Threading, AGivenThreadCountIsReproducible) {
   Simulation<3> a = dense_packing(2), b = dense_packing(2);
   a.run(100);
   b.run(100);
-  expect_same(a, b, 0.0);
+  expect_same_run(a, b, 0.0);
 }
 
 }  // namespace

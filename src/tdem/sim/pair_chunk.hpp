@@ -25,7 +25,7 @@ namespace tdem {
 /// Guards the divisions of lanes whose result is not selected (smallest normal double).
 inline constexpr double kTiny = std::numeric_limits<double>::min();
 
-/// List slots per chunk of the pair kernel: its buffer (58 doubles per slot in 3D, 30 KB)
+/// List slots per chunk of the pair kernel: its buffer (60 doubles per slot in 3D, 30 KB)
 /// stays in L1.
 inline constexpr int kPairChunk = 64;
 

@@ -237,10 +237,11 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   const std::uint32_t* __restrict offsets = slots.offsets;
   const std::uint32_t k_end = k0 + count;
 #if defined(__AVX512F__)
-  if constexpr (sizeof(Acc) == 8 * sizeof(double)) {
+  {
     // An accumulator is one cache line of 8 doubles: f, torque, heat rate, heat (in 2D 5 of
     // them and padding). Each slot's two rows are transposed out of the block's columns, 8
     // slots at a time, and added with one vector operation each.
+    static_assert(sizeof(Acc) == 8 * sizeof(double) && alignof(Acc) == 64, "Acc: one line");
     constexpr int W = D + kSpinComponents<D> + 2;  // doubles used
     const __m512d zero = _mm512_setzero_pd();
     double* sums_i = reinterpret_cast<double*>(&ai);
