@@ -370,8 +370,8 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
   for (long li = 0; li < n; ++li) {
     const auto i = static_cast<std::uint32_t>(li);
     // the parts' pair sums, in part order: the part of row i and the earlier ones that
-    // reach i (acc_hi is non-decreasing); then the walls'. One part (one thread) zeroes what
-    // it read, for the next evaluation; several parts are zeroed by their threads.
+    // reach i (acc_hi is non-decreasing); then the walls'. Zeroes what it read, for the next
+    // evaluation (every part's entry for i is read here, once).
     int last = static_cast<int>(std::upper_bound(split + 1, split + np, i) - (split + 1));
     int first = last;
     while (first > 0 && acc_hi[first - 1] > i) --first;
@@ -379,7 +379,7 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
     for (int t = first; t <= last; ++t) {
       Acc& a = m_acc[t][i - acc_lo[t]];
       s.add(a);
-      if (np == 1) a = Acc{};
+      a = Acc{};
     }
     for (std::uint32_t e = entry_offsets[i]; e < entry_offsets[i + 1]; ++e)
       s.add(m_wall_acc[entry_wall[e]][entry_slot[e]]);
@@ -392,7 +392,7 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
       p.w[i] += (kick_dt / p.inertia[i]) * p.torque[i];
     }
   }
-  m_acc_zero = nt == 1;
+  m_acc_zero = true;
   double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
   m_conductance_max = 0.0;
   for (const Tally& tl : m_tally) {

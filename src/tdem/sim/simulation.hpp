@@ -239,7 +239,7 @@ class Simulation {
   std::vector<Hot> m_hot;
   bool m_records_current = false;  // m_hot follows the particles (set by pack_records)
   bool m_list_outdated = true;     // the list needs a rebuild (set by pack_records)
-  bool m_acc_zero = false;         // every accumulator is zero (a one-part reduction zeroes them)
+  bool m_acc_zero = false;         // every accumulator is zero (the reduction zeroes them)
   bool m_acc_reusable = false;     // this evaluation may skip zeroing them (set by compute_forces)
   /// parts of the pair kernel per thread (several threads): a thread that finishes early
   /// takes the next part

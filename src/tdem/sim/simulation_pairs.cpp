@@ -365,8 +365,8 @@ template <int D>
 typename Simulation<D>::Acc* Simulation<D>::thread_accumulators(int part) {
   auto& acc_vec = m_acc[part];
   const std::size_t covered = m_acc_hi[part] - m_acc_lo[part];
-  // zeroed by the thread that runs the part (zeroes written by the reducing threads would
-  // move lines between cores), unless a one-part reduction left them zero
+  // the reduction zeroes what it reads; zeroed here only when new, or when the last
+  // evaluation did not end in a reduction
   if (acc_vec.size() != covered)
     acc_vec.assign(covered, Acc{});
   else if (!m_acc_reusable)
