@@ -34,9 +34,10 @@ template <int D>
 inline constexpr int kSpinComponents = D == 3 ? 3 : 1;
 
 /// What the pair kernel reads of a particle, packed into one record: two cache lines in 3D
-/// (96 bytes), one in 2D (64 bytes, aligned), instead of one line from each of six arrays.
+/// (96 bytes, 32-byte aligned, so never three), one in 2D (64 bytes, aligned), instead of
+/// one line from each of six arrays.
 template <int D>
-struct alignas(D == 2 ? 64 : 8) PairParticle {
+struct alignas(D == 2 ? 64 : 32) PairParticle {
   Vec<D> x;            ///< centre [m]
   double r;            ///< radius [m]
   Vec<D> v;            ///< [m/s]

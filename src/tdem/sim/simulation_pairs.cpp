@@ -56,6 +56,29 @@ namespace {
 }
 #endif
 
+/// Systems of this many particles or more ask for the partners' records and accumulators
+/// one chunk ahead. Their ~160 bytes per particle then exceed the caches (8 MB at 50,000),
+/// and in cell order (what scenario runs use) the partners' addresses are too irregular for
+/// the hardware prefetchers: 144 -> 122 ns per particle-step at 1e6 spheres, 134 -> 123 at
+/// 1e5, no change in lattice order. Below, the lines are in cache already and the
+/// prefetches only take load slots (+5 % at 1e4). docs/BENCHMARKS.md, "Scaling in N".
+constexpr std::size_t kPrefetchParticles = 50000;
+
+/// Prefetches the records and accumulators (acc[j - lo]) of the partners of slots
+/// [k, k_end).
+template <int D, class Acc>
+inline void prefetch_partners(const std::uint32_t* partner, const PairParticle<D>* hot, Acc* acc,
+                              std::uint32_t lo, std::uint32_t k, std::uint32_t k_end) {
+  for (; k < k_end; ++k) {
+    const std::uint32_t j = partner[k];
+    const char* record = reinterpret_cast<const char*>(hot + j);
+    __builtin_prefetch(record);
+    if constexpr (sizeof(PairParticle<D>) > 64)  // 3D: two lines (32-byte aligned)
+      __builtin_prefetch(record + sizeof(PairParticle<D>) - 1);
+    __builtin_prefetch(acc + (j - lo), 1);
+  }
+}
+
 /// The first pass over slots [k0, k0 + count): what the law needs of the two particles of
 /// each slot, from their records into the block's input columns, scalar (with held
 /// particles, or without AVX-512; gather_slots_vector otherwise). Walks the rows the slots
@@ -417,6 +440,7 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
   slots.n_mat = n_mat;
   slots.use_history(m_list.history());
   if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
+  const bool prefetch = p.size() >= kPrefetchParticles;
 
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
@@ -433,7 +457,10 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
 
       for (std::uint32_t k0 = k_begin; k0 < k_end; k0 += kPairChunk) {
         const int count = static_cast<int>(std::min<std::uint32_t>(kPairChunk, k_end - k0));
-        // the law on every slot of the chunk; results kept where the pair touches
+        if (prefetch)  // the next chunk's partners
+          prefetch_partners<D>(partners, slots.particle, acc, lo, k0 + count,
+                               std::min(k_end, k0 + count + kPairChunk));
+          // the law on every slot of the chunk; results kept where the pair touches
 #if defined(__AVX512F__)
         if constexpr (!kAnyFixed)
           gather_slots_vector<D, kPerPair>(slots, k0, count, blk);
