@@ -64,8 +64,9 @@ def main():
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8, loc="upper left")
     threads = int(ref["threads"][0])
-    ax.set_title(f"Dense FCC box with conduction, {threads} thread(s), fastest timed block",
-                 fontsize=10)
+    rounds = int(ref["rounds"][0]) if "rounds" in ref else 1
+    best = "fastest timed block" + (f" of {rounds} rounds" if rounds > 1 else "")
+    ax.set_title(f"Dense FCC box with conduction, {threads} thread(s), {best}", fontsize=10)
     bx.set_xscale("log")
     bx.set_yscale("log")
     bx.set_xlabel("particles N")
