@@ -366,6 +366,16 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
   const std::uint32_t* entry_offsets = m_wall_entry_offsets.data();
   const std::uint32_t* entry_wall = m_wall_entry_wall.data();
   const std::uint32_t* entry_slot = m_wall_entry_slot.data();
+  // raw pointers: through the vectors, every store would make GCC reload their data
+  // pointers (a double store may alias them)
+  Vec<D>* __restrict f = p.f.data();
+  Spin<D>* __restrict torque = p.torque.data();
+  Vec<D>* __restrict v = p.v.data();
+  Spin<D>* __restrict w = p.w.data();
+  double* __restrict heat_rate = p.heat_rate.data();
+  double* __restrict heat_pending = p.heat_pending.data();
+  const double* __restrict mass = p.mass.data();
+  const double* __restrict inertia = p.inertia.data();
 #pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
   for (long li = 0; li < n; ++li) {
     const auto i = static_cast<std::uint32_t>(li);
@@ -383,13 +393,14 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
     }
     for (std::uint32_t e = entry_offsets[i]; e < entry_offsets[i + 1]; ++e)
       s.add(m_wall_acc[entry_wall[e]][entry_slot[e]]);
-    p.f[i] = p.mass[i] * g + s.f;
-    p.torque[i] = s.torque;
-    p.heat_rate[i] = s.heat_rate;
-    p.heat_pending[i] += s.heat_pending;
+    const Vec<D> fi = mass[i] * g + s.f;
+    f[i] = fi;
+    torque[i] = s.torque;
+    heat_rate[i] = s.heat_rate;
+    heat_pending[i] += s.heat_pending;
     if (kick_dt > 0.0 && !(flags[i] & kFixedMotion)) {  // the step's second half-kick
-      p.v[i] += (kick_dt / p.mass[i]) * p.f[i];
-      p.w[i] += (kick_dt / p.inertia[i]) * p.torque[i];
+      v[i] += (kick_dt / mass[i]) * fi;
+      w[i] += (kick_dt / inertia[i]) * s.torque;
     }
   }
   m_acc_zero = true;

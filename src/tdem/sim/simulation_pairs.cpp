@@ -349,7 +349,18 @@ void Simulation<D>::pack_records(double dt) {
   const std::uint8_t* flags = p.flags.data();
   const int* material = p.material.data();
   m_hot.resize(n);
-  Hot* hot = m_hot.data();
+  // raw pointers: through the vectors, every store would make GCC reload their data
+  // pointers (a double store may alias them)
+  Hot* __restrict hot = m_hot.data();
+  Vec<D>* __restrict x = p.x.data();
+  Vec<D>* __restrict v = p.v.data();
+  Spin<D>* __restrict w = p.w.data();
+  const Vec<D>* __restrict f = p.f.data();
+  const Spin<D>* __restrict torque = p.torque.data();
+  const double* __restrict mass = p.mass.data();
+  const double* __restrict inertia = p.inertia.data();
+  const double* __restrict radius = p.radius.data();
+  const double* __restrict temperature = p.temperature.data();
   bool any_fixed = false, moved = m_list.built_for() != p.size();
   int mat_lo = std::numeric_limits<int>::max(), mat_hi = std::numeric_limits<int>::lowest();
   const int nt = thread_count();
@@ -361,22 +372,27 @@ void Simulation<D>::pack_records(double dt) {
                                                                 : mat_hi)
   for (long i = 0; i < n; ++i) {
     const bool fixed = flags[i] & kFixedMotion;
+    Vec<D> xi = x[i], vi = v[i];
+    Spin<D> wi = w[i];
     if (dt > 0.0 && !fixed) {  // first half-kick and drift
-      p.v[i] += (0.5 * dt / p.mass[i]) * p.f[i];
-      p.w[i] += (0.5 * dt / p.inertia[i]) * p.torque[i];
-      p.x[i] += dt * p.v[i];
+      vi += (0.5 * dt / mass[i]) * f[i];
+      wi += (0.5 * dt / inertia[i]) * torque[i];
+      xi += dt * vi;
+      v[i] = vi;
+      w[i] = wi;
+      x[i] = xi;
     }
     Hot& h = hot[i];
-    h.x = p.x[i];
-    h.r = p.radius[i];
-    h.v = p.v[i];
-    h.temperature = p.temperature[i];
-    h.w = p.w[i];
-    h.mass = p.mass[i];
+    h.x = xi;
+    h.r = radius[i];
+    h.v = vi;
+    h.temperature = temperature[i];
+    h.w = wi;
+    h.mass = mass[i];
     any_fixed = any_fixed || fixed;
     mat_lo = std::min(mat_lo, material[i]);
     mat_hi = std::max(mat_hi, material[i]);
-    moved = moved || (check_list && m_list.moved_too_far(i, h.x, h.r));
+    moved = moved || (check_list && m_list.moved_too_far(i, xi, h.r));
   }
   m_list_outdated = moved;
   m_any_fixed_motion = any_fixed;
