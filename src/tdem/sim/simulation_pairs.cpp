@@ -473,10 +473,11 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
 
       for (std::uint32_t k0 = k_begin; k0 < k_end; k0 += kPairChunk) {
         const int count = static_cast<int>(std::min<std::uint32_t>(kPairChunk, k_end - k0));
-        if (prefetch)  // the next chunk's partners
+        if (prefetch) {  // the next chunk's partners
           prefetch_partners<D>(partners, slots.particle, acc, lo, k0 + count,
                                std::min(k_end, k0 + count + kPairChunk));
-          // the law on every slot of the chunk; results kept where the pair touches
+        }
+        // the law on every slot of the chunk; results kept where the pair touches
 #if defined(__AVX512F__)
         if constexpr (!kAnyFixed)
           gather_slots_vector<D, kPerPair>(slots, k0, count, blk);
