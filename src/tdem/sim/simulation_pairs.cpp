@@ -473,9 +473,12 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
 
       for (std::uint32_t k0 = k_begin; k0 < k_end; k0 += kPairChunk) {
         const int count = static_cast<int>(std::min<std::uint32_t>(kPairChunk, k_end - k0));
-        if (prefetch) {  // the next chunk's partners
-          prefetch_partners<D>(partners, slots.particle, acc, lo, k0 + count,
-                               std::min(k_end, k0 + count + kPairChunk));
+        // the next chunk's partners, in two halves between the passes (one burst of ~200
+        // prefetches: 113 against 108 ns per particle-step in cell order at 1e6)
+        const std::uint32_t pf = k0 + count, pf_mid = std::min(k_end, pf + kPairChunk / 2),
+                            pf_end = std::min(k_end, pf + kPairChunk);
+        if (prefetch) {
+          prefetch_partners<D>(partners, slots.particle, acc, lo, pf, pf_mid);
         }
         // the law on every slot of the chunk; results kept where the pair touches
 #if defined(__AVX512F__)
@@ -484,6 +487,7 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
         else
 #endif
           gather_slots<D, kPerPair, kAnyFixed>(slots, k0, count, blk);
+        if (prefetch) prefetch_partners<D>(partners, slots.particle, acc, lo, pf_mid, pf_end);
         evaluate_slots<D, kPerPair>(slots, k0, count, cp, fh, dh, dt, blk);
         scatter_slots<D>(slots, k0, count, blk, acc, lo, ai, row, sums);
       }
