@@ -59,9 +59,9 @@ namespace {
 /// Systems of this many particles or more ask for the partners' records and accumulators
 /// one chunk ahead. Their ~160 bytes per particle then exceed the caches (8 MB at 50,000),
 /// and in cell order (what scenario runs use) the partners' addresses are too irregular for
-/// the hardware prefetchers: 144 -> 122 ns per particle-step at 1e6 spheres, 134 -> 123 at
-/// 1e5, no change in lattice order. Below, the lines are in cache already and the
-/// prefetches only take load slots (+5 % at 1e4). docs/BENCHMARKS.md, "Scaling in N".
+/// the hardware prefetchers: 140 -> 115 ns per particle-step at 1e6 spheres in cell order,
+/// 103 -> 100 in lattice order. Below, the lines are in cache already and the prefetches
+/// only take load slots (+5 % at 1e4). docs/BENCHMARKS.md, "Scaling in N".
 constexpr std::size_t kPrefetchParticles = 50000;
 
 /// Prefetches the records and accumulators (acc[j - lo]) of the partners of slots
