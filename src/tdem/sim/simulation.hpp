@@ -7,6 +7,7 @@
 #include "tdem/neighbor/neighbor_list.hpp"
 #include "tdem/sim/energy_ledger.hpp"
 #include "tdem/sim/pair_chunk.hpp"
+#include "tdem/sim/part_queues.hpp"
 #include "tdem/sim/sim_params.hpp"
 #include "tdem/state/material.hpp"
 #include "tdem/state/particle_store.hpp"
@@ -241,10 +242,11 @@ class Simulation {
   bool m_list_outdated = true;     // the list needs a rebuild (set by pack_records)
   bool m_acc_zero = false;         // every accumulator is zero (the reduction zeroes them)
   bool m_acc_reusable = false;     // this evaluation may skip zeroing them (set by compute_forces)
-  /// parts of the pair kernel per thread (several threads): a thread that finishes early
-  /// takes the next part
+  /// parts of the pair kernel per thread (several threads): each thread runs its own, then
+  /// takes the last ones left of another's (PartQueues)
   static constexpr int kPartsPerThread = 4;
-  int m_threads = 1;  // threads of the current evaluation
+  PartQueues m_part_queues;  // which thread runs which part (the vector pair kernel)
+  int m_threads = 1;         // threads of the current evaluation
   /// per part, per particle of [m_acc_lo, m_acc_hi) (index i - lo)
   std::vector<std::vector<Acc>> m_acc;
   /// per part: the particles [lo, hi) its pair accumulators cover (its rows and their

@@ -457,12 +457,13 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
   slots.use_history(m_list.history());
   if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
   const bool prefetch = p.size() >= kPrefetchParticles;
+  m_part_queues.reset(nt, np / nt);  // thread t's own parts first, then the others' last
 
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
-    PairBlock<D>& blk = m_blocks[omp_get_thread_num()];
-#pragma omp for schedule(dynamic, 1)
-    for (int part = 0; part < np; ++part) {
+    const int t = omp_get_thread_num();
+    PairBlock<D>& blk = m_blocks[t];
+    for (int part; (part = m_part_queues.take(t)) >= 0;) {
       Acc* acc = thread_accumulators(part);  // particle i at acc[i - lo]
       const std::uint32_t lo = m_acc_lo[part];
       const std::uint32_t k_begin = offsets[m_row_split[part]];

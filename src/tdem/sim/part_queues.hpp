@@ -1,0 +1,67 @@
+#pragma once
+// Which thread runs which part of the pair kernel. Thread t first runs its own parts,
+// [t k, (t + 1) k) in order: the rows of the particles that its share of the static
+// particle passes (records, reduction) covers, and the same rows as in the step before,
+// so that their list slots, history and accumulators stay in its core's caches. A thread
+// whose own parts are done takes the last part left in another thread's queue, so that a
+// core slowed by other work runs fewer parts. Each part has its own accumulators, reduced
+// in part order: the results do not depend on who ran what.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+
+namespace tdem {
+
+class PartQueues {
+ public:
+  /// nq queues of k parts each (queue q: parts [q k, (q + 1) k)), all parts untaken.
+  void reset(int nq, int k) {
+    if (nq != m_nq) {
+      m_queues = std::make_unique<Queue[]>(nq);
+      m_nq = nq;
+    }
+    m_k = k;
+    for (int q = 0; q < nq; ++q) m_queues[q].ends.store(pack(0, k), std::memory_order_relaxed);
+  }
+  /// The next part for thread t: the front of its own queue, else the back of another's
+  /// (the nearest first), or -1 when every part is taken.
+  int take(int t) {
+    if (t < m_nq) {
+      const int own = pop(t, true);
+      if (own >= 0) return own;
+    }
+    for (int d = 1; d <= m_nq; ++d) {
+      const int q = (t + d) % m_nq;
+      const int stolen = pop(q, false);
+      if (stolen >= 0) return stolen;
+    }
+    return -1;
+  }
+
+ private:
+  // a queue's untaken parts are [front, back): both in one word, so that the owner (front)
+  // and a thief (back) can never take the same part
+  static std::uint32_t pack(std::uint32_t front, std::uint32_t back) { return front << 16 | back; }
+  static std::uint32_t front(std::uint32_t ends) { return ends >> 16; }
+  static std::uint32_t back(std::uint32_t ends) { return ends & 0xffffu; }
+  int pop(int q, bool from_front) {
+    std::atomic<std::uint32_t>& ends = m_queues[q].ends;
+    std::uint32_t e = ends.load(std::memory_order_relaxed);
+    while (front(e) < back(e)) {
+      const std::uint32_t next =
+          from_front ? pack(front(e) + 1, back(e)) : pack(front(e), back(e) - 1);
+      // (relaxed: the parallel region's closing barrier orders the parts' results)
+      if (ends.compare_exchange_weak(e, next, std::memory_order_relaxed))
+        return q * m_k + static_cast<int>(from_front ? front(e) : back(e) - 1);
+    }
+    return -1;
+  }
+  struct alignas(64) Queue {  // one cache line each: the threads poll their own
+    std::atomic<std::uint32_t> ends{0};
+  };
+  std::unique_ptr<Queue[]> m_queues;
+  int m_nq = 0;
+  int m_k = 0;
+};
+
+}  // namespace tdem
