@@ -47,7 +47,7 @@ class PartQueues {
   int pop(int q, bool from_front) {
     std::atomic<std::uint32_t>& ends = m_queues[q].ends;
     std::uint32_t e = ends.load(std::memory_order_relaxed);
-    while (front(e) < back(e)) {
+    while (front(e) < back(e)) {  // (a failed exchange reloads e)
       const std::uint32_t next =
           from_front ? pack(front(e) + 1, back(e)) : pack(front(e), back(e) - 1);
       // (relaxed: the parallel region's closing barrier orders the parts' results)
