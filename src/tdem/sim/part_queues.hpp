@@ -3,10 +3,10 @@
 // [t k, (t + 1) k) in order: about the rows of the particles that its share of the static
 // particle passes (records, reduction; split by particles, the parts by pairs) covers,
 // and the same rows as in the step before, so that their list slots, history and
-// accumulators stay in its core's caches. A thread
-// whose own parts are done takes the last part left in another thread's queue, so that a
-// core slowed by other work runs fewer parts. Each part has its own accumulators, reduced
-// in part order: the results do not depend on who ran what.
+// accumulators stay in its core's caches. A thread whose own parts are done takes the
+// last part left in another thread's queue, so that a core slowed by other work runs
+// fewer parts. Each part has its own accumulators, reduced in part order: the results do
+// not depend on who ran what.
 #include <atomic>
 #include <cstdint>
 #include <memory>
