@@ -41,13 +41,7 @@ Simulation<2> disk_packing(int threads, bool reference_kernel, Variant variant) 
       sim.particles.w[p] = 50.0 * u(rng);  // [rad/s]: the tangential law sees R w
       if (variant.held && j == 0 && i % 4 == 0) sim.particles.flags[p] |= kFixedMotion;
     }
-  auto wall = [&](Vec2 point, Vec2 normal) {
-    Wall<2> w;
-    w.point = point;
-    w.normal = normal;
-    w.material = steel;
-    sim.walls.push_back(w);
-  };
+  auto wall = [&](Vec2 point, Vec2 normal) { test::add_plane_wall(sim, point, normal, steel); };
   wall(Vec2{{-0.999e-3, 0}}, Vec2{{1, 0}});
   wall(Vec2{{(nx - 0.5) * d + 0.999e-3, 0}}, Vec2{{-1, 0}});
   wall(Vec2{{0, -0.999e-3}}, Vec2{{0, 1}});

@@ -1,6 +1,6 @@
 #pragma once
 // The whole-run kernel tests (test_threading.cpp: threads and kernels in 3D;
-// test_pair_kernel_2d.cpp: kernels in 2D): their scenes' common settings, and two runs of
+// test_pair_kernel_2d.cpp: kernels in 2D): their scenes' common settings and walls, and two runs of
 // the same scene compared to a relative tolerance `rel` (positions, velocities, spins and
 // temperatures particle by particle, the energy ledger and the contact counts). The scales
 // are those of the test scenes: lengths ~1 mm, speeds ~0.05 m/s, spins ~100 rad/s,
@@ -30,6 +30,18 @@ void finish_kernel_test_scene(Simulation<D>& sim, int threads, bool reference_ke
   sim.params.threads = threads;
   sim.params.reference_pair_kernel = reference_kernel;
   sim.setup();
+}
+
+/// Adds a plane wall through `point` with inward unit normal `normal` of `material`.
+template <int D>
+Wall<D>& add_plane_wall(Simulation<D>& sim, const Vec<D>& point, const Vec<D>& normal,
+                        int material) {
+  Wall<D> w;
+  w.point = point;
+  w.normal = normal;
+  w.material = material;
+  sim.walls.push_back(w);
+  return sim.walls.back();
 }
 
 template <int D>

@@ -53,12 +53,7 @@ Simulation<3> dense_packing(int threads, bool reference_kernel = false, bool mor
       }
   const double hi = (nx - 0.5) * a + 0.999e-3;
   auto wall = [&](Vec3 point, Vec3 normal) {
-    Wall<3> w;
-    w.point = point;
-    w.normal = normal;
-    w.material = steel;
-    sim.walls.push_back(w);
-    return &sim.walls.back();
+    return &test::add_plane_wall(sim, point, normal, steel);
   };
   wall(Vec3{{-0.999e-3, 0, 0}}, Vec3{{1, 0, 0}});
   wall(Vec3{{hi, 0, 0}}, Vec3{{-1, 0, 0}});
@@ -106,6 +101,11 @@ TEST(Threading, VectorisedKernelMatchesTheScalarReference) {
       Simulation<3> vectorised = dense_packing(threads, false, more_walls);
       vectorised.run(400);
       expect_same_run(reference, vectorised, 1e-9);
+    }
+    if (!more_walls) {  // the reference kernel's own parts on two threads
+      Simulation<3> reference_2 = dense_packing(2, true);
+      reference_2.run(400);
+      expect_same_run(reference, reference_2, 1e-9);
     }
     EXPECT_NE(reference.ledger().mindlin_work, 0.0);  // tangential stiffness changed work
     if (more_walls) {

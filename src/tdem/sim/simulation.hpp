@@ -245,7 +245,7 @@ class Simulation {
   /// parts of the pair kernel per thread (several threads): each thread runs its own, then
   /// takes the last ones left of another's (PartQueues)
   static constexpr int kPartsPerThread = 4;
-  PartQueues m_part_queues;  // which thread runs which part (the vector pair kernel)
+  PartQueues m_part_queues;  // which thread runs which part of the pair kernel
   int m_threads = 1;         // threads of the current evaluation
   /// per part, per particle of [m_acc_lo, m_acc_hi) (index i - lo)
   std::vector<std::vector<Acc>> m_acc;

@@ -11,11 +11,12 @@
 // contact costs). scatter_slots adds the block to the part's accumulators: row i's sums stay
 // in registers while the row lasts, partner j's are added slot by slot (with AVX-512 as
 // whole accumulator rows transposed out of the block's columns). With several threads the
-// rows are split into parts that the threads take as they come free
-// (Simulation::kPartsPerThread). Rolling resistance (or SimParams::reference_pair_kernel)
-// takes the fused scalar loop over evaluate_contact (pair_kernel_reference), the reference the
-// vectorised paths are tested against (tests/unit/test_pair_kernel.cpp,
-// tests/unit/test_threading.cpp, tests/unit/test_pair_kernel_2d.cpp).
+// rows are split into parts (Simulation::kPartsPerThread per thread); each thread runs its
+// own first, then takes the last ones left of another's (PartQueues). Rolling resistance
+// (or SimParams::reference_pair_kernel) takes the fused scalar loop over evaluate_contact
+// (pair_kernel_reference), the reference the vectorised paths are tested against
+// (tests/unit/test_pair_kernel.cpp, tests/unit/test_threading.cpp,
+// tests/unit/test_pair_kernel_2d.cpp).
 #include <omp.h>
 #if defined(__AVX512F__)
 #include <immintrin.h>
@@ -523,8 +524,10 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
   const PairParams pp0 = single ? materials.pair(single_material, single_material) : PairParams{};
   const DampingConstants dc0 = DampingConstants::of(pp0);
 
-#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(dynamic, 1)
-  for (int part = 0; part < np; ++part) {
+  m_part_queues.reset(nt, np / nt);  // as in the vector kernel
+
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  for (int part; (part = m_part_queues.take(omp_get_thread_num())) >= 0;) {
     {
       Acc* acc = thread_accumulators(part);  // particle i at acc[i - lo]
       const std::uint32_t lo = m_acc_lo[part];
