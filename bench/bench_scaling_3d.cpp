@@ -50,7 +50,7 @@ std::vector<long> parse_sizes(const char* s) {
   return out;
 }
 
-void run_one(const Options& opt, Order order, long size, int rounds, FILE* out) {
+void run_one(const Options& opt, Order order, long size, FILE* out) {
   const int m = std::max(2, static_cast<int>(std::lround(std::cbrt(static_cast<double>(size)))));
   const double rss_before = current_rss_bytes();
   const auto t0 = std::chrono::steady_clock::now();
@@ -91,7 +91,7 @@ void run_one(const Options& opt, Order order, long size, int rounds, FILE* out) 
                1e9 * median / static_cast<double>(steps) / nd, 1e9 * cpu_per_step / nd,
                1e9 * per_step / cd, 1e9 * cpu_per_step / cd, static_cast<double>(n) / per_step,
                builds, peak, peak / static_cast<double>(n),
-               (peak - rss_before) / static_cast<double>(n), rounds);
+               (peak - rss_before) / static_cast<double>(n), opt.rounds);
   std::fflush(out);
 }
 
@@ -110,7 +110,7 @@ std::string run_child(const Options& opt, Order order, long size) {
   if (pid == 0) {
     close(fds[0]);
     FILE* out = fdopen(fds[1], "w");
-    run_one(opt, order, size, opt.rounds, out);
+    run_one(opt, order, size, out);
     std::fclose(out);
     _exit(0);
   }
