@@ -19,13 +19,18 @@ using namespace tdem;
 
 /// A small FCC packing of slightly unequal spheres, held in place (neighbours overlapping by
 /// ~4 um, so the conductances differ), on a floor at 400 K, 300 K inside; a conductivity
-/// that puts the thermal limit near 1e-4 s.
-Simulation<3> conducting_packing() {
+/// that puts the thermal limit near 1e-4 s. two_materials: every other sphere of a second
+/// material, stiffer and conducting less.
+Simulation<3> conducting_packing(bool two_materials = false) {
   Simulation<3> sim;
   Material m = validation::make_material("iron", 1e8, 0.29, 7800, 0.5, 0.3);
   m.conductivity = 2.0e5;  // [W/(m K)]
   m.specific_heat = 450.0;
   sim.materials.add(m);
+  Material hard = validation::make_material("hard", 3e8, 0.22, 7800, 0.5, 0.3);
+  hard.conductivity = 0.5e5;  // [W/(m K)]
+  hard.specific_heat = 450.0;
+  if (two_materials) sim.materials.add(hard);
   sim.materials.finalize(DampingModel::calibrated);
   const double a = 2.0e-3 * std::sqrt(2.0), r = 1.002e-3;
   std::mt19937_64 rng(3);
@@ -35,7 +40,8 @@ Simulation<3> conducting_packing() {
       for (int i = 0; i < 8; ++i) {
         if ((i + j + k) % 2) continue;
         const Vec3 x{{i * a / 2, j * a / 2, k * a / 2}};
-        const std::size_t p = sim.particles.add(x, r * (1.0 + 0.001 * u(rng)), 0, 300.0);
+        const int material = two_materials ? (i / 2) % 2 : 0;
+        const std::size_t p = sim.particles.add(x, r * (1.0 + 0.001 * u(rng)), material, 300.0);
         sim.particles.flags[p] |= kFixedMotion;  // held: the network, and the limit, stay
       }
   Wall<3> floor;
@@ -78,6 +84,33 @@ TEST(ThermalLimit, EqualsTheBruteForceSumAndTheBoundIsBelowIt) {
   sim.run(1);
   EXPECT_LT(sim.thermal_step_limit(), limit);
   EXPECT_NEAR(sim.thermal_step_limit(), brute_force_limit(sim), 1e-12 * limit);
+}
+
+// The list keeps no conductance column: a slot's conductance is taken from its tangential
+// stiffness (both proportional to the contact radius). The graph must still hold H = 2 k_ij
+// a' for every touching pair, a' the contact radius sqrt(R* delta) times the contact radius
+// factor, with two materials of different stiffness and conductivity.
+TEST(ThermalLimit, GraphConductancesAreTwoKTimesTheContactRadius) {
+  Simulation<3> sim = conducting_packing(true);
+  sim.run(3);
+  const ConductanceGraph g = sim.conductance_graph();
+  const auto& p = sim.particles;
+  int checked = 0, mixed = 0;
+  for (std::size_t i = 0; i + 1 < g.offsets.size(); ++i)
+    for (std::uint32_t k = g.offsets[i]; k < g.offsets[i + 1]; ++k) {
+      const std::uint32_t j = g.neighbors[k];
+      const double ri = p.radius[i], rj = p.radius[j];
+      const double delta = ri + rj - norm(p.x[j] - p.x[i]);
+      ASSERT_GT(delta, 0.0) << "graph link between spheres apart: " << i << " " << j;
+      const double a = std::sqrt(ri * rj / (ri + rj) * delta);
+      const double k_ij = sim.materials.pair(p.material[i], p.material[j]).conductivity;
+      const double expected = 2.0 * k_ij * a * sim.params.contact.contact_radius_factor;
+      EXPECT_NEAR(g.conductance[k], expected, 1e-10 * expected) << i << " " << j;
+      ++checked;
+      mixed += p.material[i] != p.material[j];
+    }
+  EXPECT_GT(checked, 500);
+  EXPECT_GT(mixed, 100);
 }
 
 TEST(ThermalLimit, AThermalStepBetweenTheBoundAndTheLimitIsAccepted) {

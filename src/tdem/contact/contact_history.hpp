@@ -33,21 +33,22 @@ struct ContactHistory {
 
 /// The histories of a neighbour list's pairs as columns, one per component, over the pair
 /// slots k, so that the pair kernel loads and stores them as vectors over consecutive slots
-/// (src/tdem/sim/pair_chunk.hpp), and beside them each slot's conductance of the last force
-/// evaluation [W/K] (0 when apart), which the thermal update and the conductance graph read.
-/// Same fields as ContactHistory.
+/// (src/tdem/sim/pair_chunk.hpp). Same fields as ContactHistory. A slot's conductance [W/K] is
+/// not kept: it and the tangential stiffness are both proportional to the contact radius
+/// (H = 2 k a', s_t = 8 G* a), so readers take H = (H / s_t) s_t from the stiffness column
+/// (Simulation::slot_conductance), which saves the kernel one column's traffic per slot.
 ///
 /// The columns share one buffer, aligned on a cache line, and are staggered: column c starts
-/// c cache lines past a multiple of 4 KiB from the first, so that the kernel's 2D + 3 streams fall
+/// c cache lines past a multiple of 4 KiB from the first, so that the kernel's 2D + 2 streams fall
 /// into different L1 sets and their loads and stores are not 4 KiB apart (aliased), which cost ~10
 /// % of the law.
 template <int D>
 class ContactHistoryColumns {
  public:
-  static constexpr int kColumns = 2 * D + 3;  // xi, stiffness, damping, normal, conductance
+  static constexpr int kColumns = 2 * D + 2;  // xi, stiffness, damping, normal
 
   std::size_t size() const { return m_size; }
-  /// n slots, every one without history and with zero conductance.
+  /// n slots, every one without history.
   void assign_empty(std::size_t n) {
     m_size = n;
     // a stride of 4 KiB-multiples plus one cache line (8 doubles)
@@ -63,8 +64,6 @@ class ContactHistoryColumns {
   const double* tangential_damping(int a) const { return column(D + 1 + a); }
   double* normal_damping() { return column(2 * D + 1); }  ///< [N]
   const double* normal_damping() const { return column(2 * D + 1); }
-  std::span<double> conductance() { return {column(2 * D + 2), m_size}; }  ///< [W/K]
-  std::span<const double> conductance() const { return {column(2 * D + 2), m_size}; }
 
   ContactHistory<D> get(std::size_t k) const {
     ContactHistory<D> h;
@@ -85,7 +84,7 @@ class ContactHistoryColumns {
     normal_damping()[k] = h.normal_damping;
   }
   bool active(std::size_t k) const { return get(k).active(); }
-  /// Slot `to` of this takes slot `from` of `other`, conductance included.
+  /// Slot `to` of this takes slot `from` of `other`.
   void copy_slot(std::size_t to, const ContactHistoryColumns& other, std::size_t from) {
     for (int c = 0; c < kColumns; ++c) column(c)[to] = other.column(c)[from];
   }

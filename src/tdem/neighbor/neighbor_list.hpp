@@ -4,7 +4,6 @@
 // list and is carried to the new list at every rebuild by partner index.
 #include <algorithm>
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "tdem/contact/contact_history.hpp"
@@ -47,10 +46,6 @@ class NeighborList {
   /// in contact.
   ContactHistoryColumns<D>& history() { return m_history; }
   const ContactHistoryColumns<D>& history() const { return m_history; }
-  /// Conductance per listed pair from the last force evaluation [W/K]; 0 when apart (a
-  /// column of history(), carried with it).
-  std::span<double> conductance() { return m_history.conductance(); }
-  std::span<const double> conductance() const { return m_history.conductance(); }
 
   /// Visits every member that persists from step to step (checkpoints,
   /// src/tdem/io/checkpoint.*): a member added here must be added to this list.
@@ -64,7 +59,7 @@ class NeighborList {
   long m_builds = 0;
   std::vector<std::uint32_t> m_offsets;   // CSR row starts, size N + 1
   std::vector<std::uint32_t> m_partners;  // partner index j > i
-  ContactHistoryColumns<D> m_history;     // and the conductances
+  ContactHistoryColumns<D> m_history;     // per slot
   std::vector<Vec<D>> m_x_build;          // positions at the last build
   std::vector<double> m_r_build;          // radii at the last build
   // scratch reused between builds (no allocation in steady state)

@@ -388,9 +388,8 @@ struct PairSlots {
   double* td[D];
   double* st;
   double* nd;
-  double* conductance;  // per slot [W/K]
 
-  /// Points the history and conductance columns at those of `columns`.
+  /// Points the history columns at those of `columns`.
   void use_history(ContactHistoryColumns<D>& columns) {
     for (int a = 0; a < D; ++a) {
       xi[a] = columns.xi(a);
@@ -398,7 +397,6 @@ struct PairSlots {
     }
     st = columns.stiffness();
     nd = columns.normal_damping();
-    conductance = columns.conductance().data();
   }
 };
 
@@ -424,7 +422,6 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   }
   double* __restrict h_st = slots.st + k0;
   double* __restrict h_nd = slots.nd + k0;
-  double* __restrict conductance = slots.conductance + k0;
   const PairChunkParams cp = uniform;
   // Four loops: the geometry (three square roots and a division in one chain), the normal
   // force and the spring, the Coulomb cut-back (a square root and a division), the rest.
@@ -539,8 +536,7 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
       blk.torque_i[s][l] = on * r_i * c.lever[s];
       blk.torque_j[s][l] = on * r_j * c.lever[s];
     }
-    const double g = on * c.conductance;
-    conductance[l] = g;
+    const double g = on * c.conductance;  // (not stored: it follows from h_st)
     blk.conductance[l] = g;
     blk.heat_flow[l] = g * blk.temperature_drop[l];
     const double slip = on * c.slip_heat;

@@ -267,11 +267,12 @@ double Simulation<D>::thermal_step_limit() const {
   sum.assign(n, 0.0);
   const auto& offsets = m_list.offsets();
   const auto& partners = m_list.partners();
-  const auto h = m_list.conductance();
+  const SlotConductance h = slot_conductance();
   for (std::size_t i = 0; i < n && i + 1 < offsets.size(); ++i)
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      sum[i] += h[k];
-      sum[partners[k]] += h[k];
+      const double h_k = h(i, partners[k], k);
+      sum[i] += h_k;
+      sum[partners[k]] += h_k;
     }
   for (std::size_t k = 0; k < walls.size() && k < m_wall_candidates.size(); ++k)
     if (walls[k].thermal == WallThermal::fixed_temperature)
@@ -483,17 +484,30 @@ void Simulation<D>::update_temperatures(double dt_thermal) {
 }
 
 template <int D>
+typename Simulation<D>::SlotConductance Simulation<D>::slot_conductance() const {
+  const int n_mat = materials.size();
+  SlotConductance h{m_list.history().stiffness(), particles.material.data(), {}, n_mat};
+  h.ratio.resize(static_cast<std::size_t>(n_mat) * n_mat);
+  for (int a = 0; a < n_mat; ++a)
+    for (int b = 0; b < n_mat; ++b) {
+      const PairChunkParams q = PairChunkParams::of(materials.pair(a, b), params.contact);
+      h.ratio[a * n_mat + b] = q.g8 > 0.0 ? q.conductance_factor / q.g8 : 0.0;
+    }
+  return h;
+}
+
+template <int D>
 void Simulation<D>::conduction_rates_from_graph() {
   auto& p = particles;
   const std::size_t n = p.size();
   const auto& offsets = m_list.offsets();
   const auto& partners = m_list.partners();
-  const auto& conductance = m_list.conductance();
+  const SlotConductance conductance = slot_conductance();
   std::fill(p.heat_rate.begin(), p.heat_rate.end(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       const std::uint32_t j = partners[k];
-      const double q = conductance[k] * (p.temperature[i] - p.temperature[j]);
+      const double q = conductance(i, j, k) * (p.temperature[i] - p.temperature[j]);
       p.heat_rate[i] -= q;
       p.heat_rate[j] += q;
     }
@@ -527,7 +541,7 @@ ConductanceGraph Simulation<D>::conductance_graph() const {
   const std::size_t n = p.size();
   const auto& offsets = m_list.offsets();
   const auto& partners = m_list.partners();
-  const auto& h = m_list.conductance();
+  const SlotConductance h = slot_conductance();
   ConductanceGraph g;
   g.heat_capacity = p.heat_capacity;
   g.boundary_conductance.assign(n, 0.0);
@@ -539,7 +553,7 @@ ConductanceGraph Simulation<D>::conductance_graph() const {
   std::vector<std::uint32_t> degree(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-      if (h[k] > 0.0) {
+      if (h(i, partners[k], k) > 0.0) {
         ++degree[i];
         ++degree[partners[k]];
       }
@@ -550,12 +564,13 @@ ConductanceGraph Simulation<D>::conductance_graph() const {
   std::vector<std::uint32_t> fill(g.offsets.begin(), g.offsets.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      if (h[k] <= 0.0) continue;
       const std::uint32_t j = partners[k];
+      const double h_k = h(i, j, k);
+      if (h_k <= 0.0) continue;
       g.neighbors[fill[i]] = j;
-      g.conductance[fill[i]++] = h[k];
+      g.conductance[fill[i]++] = h_k;
       g.neighbors[fill[j]] = static_cast<std::uint32_t>(i);
-      g.conductance[fill[j]++] = h[k];
+      g.conductance[fill[j]++] = h_k;
     }
   // wall contacts, over each wall's candidate slots (particle c[s]); none before setup
   for (std::size_t k = 0; k < std::min(walls.size(), m_wall_candidates.size()); ++k) {

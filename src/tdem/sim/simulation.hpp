@@ -177,6 +177,21 @@ class Simulation {
   /// half-kick by kick_dt [s] in the same pass.
   void reduce_accumulators(int nt, int np, double kick_dt);
   void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
+  /// The conductances of the list's slots in the last force evaluation [W/K] (0 apart).
+  /// H = 2 k a' and s_t = 8 G* a are both proportional to the contact radius, so the list
+  /// keeps only s_t (one history column less for the pair kernel to stream) and a slot's
+  /// H is (H / s_t) s_t, that ratio taken per material pair.
+  struct SlotConductance {
+    const double* stiffness;    // the list's s_t column [N/m]
+    const int* material;        // per particle
+    std::vector<double> ratio;  // H / s_t per material pair (a * n_mat + b) [W/K / (N/m)]
+    int n_mat;
+    /// Slot k of row i, partner j.
+    double operator()(std::size_t i, std::size_t j, std::size_t k) const {
+      return ratio[material[i] * n_mat + material[j]] * stiffness[k];
+    }
+  };
+  SlotConductance slot_conductance() const;
 
   using Hot = PairParticle<D>;
   /// The kinematics of pair (i, j) from their records, with unit normal n = d / |d|,
@@ -261,7 +276,7 @@ class Simulation {
   /// A thread's buffers of the walls' vector kernel: one chunk's histories, and per lane the
   /// particle and its candidate slot.
   struct WallScratch {
-    ContactHistoryColumns<D> history;  // and the conductances
+    ContactHistoryColumns<D> history;
     std::uint32_t particle[kPairChunk];
     std::uint32_t slot[kPairChunk];
   };

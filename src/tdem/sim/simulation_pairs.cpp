@@ -513,8 +513,7 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
   const int nt = m_threads, np = static_cast<int>(m_acc.size());
   const std::uint32_t* offsets = m_list.offsets().data();
   const std::uint32_t* partners = m_list.partners().data();
-  ContactHistoryColumns<D>& history = m_list.history();
-  double* conductance = m_list.conductance().data();
+  ContactHistoryColumns<D>& history = m_list.history();  // (the conductance follows from s_t)
   const bool rolling = params.contact.rolling_resistance;
   const bool frictional_heat = params.frictional_heat, damping_heat = params.damping_heat;
   const ContactOptions opt = params.contact;
@@ -560,7 +559,6 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
               history.set(k, h);
               book(ai, acc[j - lo], pp.heat_share_i, 0.0, damping, stiffness);
             }
-            conductance[k] = 0.0;
             continue;
           }
           const double dist = std::sqrt(dist2);
@@ -602,7 +600,6 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
           const double q = out.conductance * (hi.temperature - hj.temperature);  // i -> j [W]
           ai.heat_rate -= q;
           aj.heat_rate += q;
-          conductance[k] = out.conductance;
           tl.max_conductance = std::max(tl.max_conductance, out.conductance);
           tl.elastic += out.elastic_energy;
           book(ai, aj, pp.heat_share_i, out.slip_heat + out.rolling_work, out.damping_work,
