@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "tdem/core/rng.hpp"
+#include "tdem/neighbor/spatial_order.hpp"
 #include "tdem/sim/simulation.hpp"
 
 namespace tdem::bench {
@@ -25,8 +26,8 @@ enum class Order {
   lattice,   ///< lattice loops (x fastest, then y, then z): neighbours close in memory
   shuffled,  ///< a random permutation (as after random insertion and mixing)
   morton,    ///< shuffled, then sorted along a Morton (Z-order) curve of the cell grid
-  cells      ///< shuffled, then sorted by cell of the grid, x fastest (as NeighborList's
-             ///< counting sort orders them)
+  cells      ///< shuffled, then sorted as scenario runs sort them (spatial_order by cells
+             ///< of edge spatial_order_cell(r_max), x fastest)
 };
 
 inline const char* order_name(Order o) {
@@ -64,24 +65,31 @@ inline std::uint64_t morton3(std::uint64_t a, std::uint64_t b, std::uint64_t c) 
   return spread(a) | spread(b) << 1 | spread(c) << 2;
 }
 
-/// Permutes `items` (positions first) by `order`; `cell` is the sorting grid spacing [m].
+/// Permutes `items` (positions first) by `order`; `cell` is the Morton grid's spacing [m]
+/// (the neighbour grid's), r_max the largest radius [m] (the engine's sort, cells).
 template <int D, class Item>
-void reorder(std::vector<Item>& items, Order order, double cell, std::uint64_t seed) {
+void reorder(std::vector<Item>& items, Order order, double cell, double r_max, std::uint64_t seed) {
   if (order == Order::lattice) return;
   Rng rng(seed);
   for (std::size_t k = items.size(); k > 1; --k)  // Fisher-Yates
     std::swap(items[k - 1], items[static_cast<std::size_t>(rng.uniform() * k)]);
   if (order == Order::shuffled) return;
-  std::vector<std::uint64_t> key(items.size());
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    std::uint64_t c[3] = {0, 0, 0};  // cell coordinates (positions >= -1 cell)
-    for (int d = 0; d < D; ++d) c[d] = static_cast<std::uint64_t>(items[k].x[d] / cell + 1.0);
-    key[k] =
-        order == Order::morton ? morton3(c[0], c[1], c[2]) : (c[2] << 42) | (c[1] << 21) | c[0];
+  std::vector<std::uint32_t> idx;
+  if (order == Order::cells) {  // what ScenarioBuilder does
+    std::vector<Vec<D>> x(items.size());
+    for (std::size_t k = 0; k < items.size(); ++k) x[k] = items[k].x;
+    idx = spatial_order<D>(x, spatial_order_cell(r_max));
+  } else {
+    std::vector<std::uint64_t> key(items.size());
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      std::uint64_t c[3] = {0, 0, 0};  // cell coordinates (positions >= -1 cell)
+      for (int d = 0; d < D; ++d) c[d] = static_cast<std::uint64_t>(items[k].x[d] / cell + 1.0);
+      key[k] = morton3(c[0], c[1], c[2]);
+    }
+    idx.resize(items.size());
+    std::iota(idx.begin(), idx.end(), 0u);
+    std::stable_sort(idx.begin(), idx.end(), [&](auto a, auto b) { return key[a] < key[b]; });
   }
-  std::vector<std::size_t> idx(items.size());
-  std::iota(idx.begin(), idx.end(), 0);
-  std::stable_sort(idx.begin(), idx.end(), [&](auto a, auto b) { return key[a] < key[b]; });
   std::vector<Item> sorted;
   sorted.reserve(items.size());
   for (auto k : idx) sorted.push_back(items[k]);
@@ -113,7 +121,7 @@ inline void build_fcc_box(Simulation<3>& sim, int m, Order order, int threads) {
         const double t = k <= nz / 5 ? 1000.0 : 300.0;  // [K]
         sites.push_back({Vec3{{i * a / 2, j * a / 2, k * a / 2}}, t});
       }
-  reorder<3>(sites, order, 2.0 * r + 0.0004, 7);
+  reorder<3>(sites, order, 2.0 * r + 0.0004, r, 7);
   for (const Site& s : sites) sim.particles.add(s.x, r, mat, s.temperature);
   std::vector<Site>().swap(sites);  // freed before setup: not part of the peak RSS
 
@@ -166,7 +174,9 @@ inline void build_compact_2d(Simulation<2>& sim, int columns, int rows, Order or
       for (int d = 0; d < 2; ++d) x[d] += 0.01 * l * rng.uniform(-1.0, 1.0);
       disks.push_back({x, 0.505 * l * (1.0 + 0.05 * rng.uniform(-1.0, 1.0))});
     }
-  reorder<2>(disks, order, 2.2 * l, 11);
+  double r_max = 0.0;
+  for (const Disk& d : disks) r_max = std::max(r_max, d.r);
+  reorder<2>(disks, order, 2.2 * l, r_max, 11);
   Vec2 lo{{1e9, 1e9}}, hi{{-1e9, -1e9}};
   for (const Disk& d : disks) {
     const double t = d.x[0] < 0.5 * columns * l && d.x[1] < 0.5 * rows * h ? 400.0 : 300.0;

@@ -134,8 +134,8 @@ void build_simulation(const Scenario& s, const TimeStepChoice& step, Simulation<
     r_max = std::max(r_max, p.radius);
   }
   // Neighbours in space close in memory (the pair loop's reads stay in the caches at any N;
-  // ids keep the input order): by cells of the neighbour grid's size.
-  sim.particles.permute(spatial_order<D>(sim.particles.x, 2.0 * r_max));
+  // ids keep the input order): by cells of edge r_max.
+  sim.particles.permute(spatial_order<D>(sim.particles.x, spatial_order_cell(r_max)));
 
   SimParams<D>& prm = sim.params;
   prm.dt = step.dt;
