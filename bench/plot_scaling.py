@@ -23,7 +23,7 @@ LABEL = {
     "lattice": "lattice order (neighbours close in memory)",
     "shuffled": "shuffled order (random insertion)",
     "morton": "shuffled, then Morton-sorted",
-    "cells": "shuffled, then sorted by grid cell (x fastest)",
+    "cells": "shuffled, then sorted as scenario runs sort (cells of edge R)",
 }
 
 
