@@ -487,6 +487,7 @@ template <int D>
 typename Simulation<D>::SlotConductance Simulation<D>::slot_conductance() const {
   const int n_mat = materials.size();
   SlotConductance h{m_list.history().stiffness(), particles.material.data(), {}, n_mat};
+  if (m_list.pairs() == 0) return h;  // nothing to read (and before setup, no pair table)
   h.ratio.resize(static_cast<std::size_t>(n_mat) * n_mat);
   for (int a = 0; a < n_mat; ++a)
     for (int b = 0; b < n_mat; ++b) {
