@@ -291,9 +291,10 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
   auto& p = particles;
   const std::size_t n = p.size();
   const int nt = thread_count();
-  // the pair kernel's parts: kPartsPerThread per thread, taken by the threads as they come
-  // free (a core slowed by other work takes fewer), each with its own accumulators, which
-  // the reduction adds in part order (results fixed by the thread count)
+  // the pair kernel's parts: kPartsPerThread per thread, each thread's own first, then the
+  // others' last ones (PartQueues: a core slowed by other work runs fewer), each with its
+  // own accumulators, which the reduction adds in part order (results fixed by the thread
+  // count)
   const int np = nt == 1 ? 1 : kPartsPerThread * nt;
   m_threads = nt;
   m_stats = ContactStats{};
@@ -347,8 +348,7 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
   const int n_mat = materials.size();
   m_pair_table.resize(static_cast<std::size_t>(n_mat) * n_mat);
   for (int a = 0; a < n_mat; ++a)
-    for (int b = 0; b < n_mat; ++b)
-      m_pair_table[a * n_mat + b] = PairChunkParams::of(materials.pair(a, b), params.contact);
+    for (int b = 0; b < n_mat; ++b) m_pair_table[a * n_mat + b] = pair_constants(a, b);
   pair_kernel(dt_history);
   wall_kernel(dt_history);
   reduce_accumulators(nt, np, kick ? 0.5 * dt_history : 0.0);
@@ -491,7 +491,8 @@ typename Simulation<D>::SlotConductance Simulation<D>::slot_conductance() const 
   h.ratio.resize(static_cast<std::size_t>(n_mat) * n_mat);
   for (int a = 0; a < n_mat; ++a)
     for (int b = 0; b < n_mat; ++b) {
-      const PairChunkParams q = PairChunkParams::of(materials.pair(a, b), params.contact);
+      // (from the materials, not m_pair_table: after a restore no evaluation has filled it)
+      const PairChunkParams q = pair_constants(a, b);
       h.ratio[a * n_mat + b] = q.g8 > 0.0 ? q.conductance_factor / q.g8 : 0.0;
     }
   return h;

@@ -192,6 +192,10 @@ class Simulation {
     }
   };
   SlotConductance slot_conductance() const;
+  /// The vector kernels' constants of material pair (a, b).
+  PairChunkParams pair_constants(int a, int b) const {
+    return PairChunkParams::of(materials.pair(a, b), params.contact);
+  }
 
   using Hot = PairParticle<D>;
   /// The kinematics of pair (i, j) from their records, with unit normal n = d / |d|,

@@ -59,10 +59,11 @@ namespace {
 
 /// Systems of this many particles or more ask for the partners' records and accumulators
 /// one chunk ahead. Their ~160 bytes per particle then exceed the caches (8 MB at 50,000),
-/// and in cell order (what scenario runs use) the partners' addresses are too irregular for
-/// the hardware prefetchers: 140 -> 115 ns per particle-step at 1e6 spheres in cell order,
-/// 103 -> 100 in lattice order. Below, the lines are in cache already and the prefetches
-/// only take load slots (+5 % at 1e4). docs/BENCHMARKS.md, "Scaling in N".
+/// and the partners' addresses are too irregular for the hardware prefetchers: at 1e6
+/// spheres in the order scenario runs use, 100.2 -> 96.4 ns per particle-step (140 -> 115
+/// with the coarser sort before 2026-12-16 afternoon); lattice order 103 -> 100. Below, the
+/// lines are in cache already and the prefetches only take load slots (+5 % at 1e4).
+/// docs/BENCHMARKS.md, "Scaling in N".
 constexpr std::size_t kPrefetchParticles = 50000;
 
 /// Prefetches the records and accumulators (acc[j - lo]) of the partners of slots
@@ -479,10 +480,8 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
         // prefetches: 113 against 108 ns per particle-step in cell order at 1e6)
         const std::uint32_t pf = k0 + count, pf_mid = std::min(k_end, pf + kPairChunk / 2),
                             pf_end = std::min(k_end, pf + kPairChunk);
-        if (prefetch) {
-          prefetch_partners<D>(partners, slots.particle, acc, lo, pf, pf_mid);
-        }
-        // the law on every slot of the chunk; results kept where the pair touches
+        if (prefetch) prefetch_partners<D>(partners, slots.particle, acc, lo, pf, pf_mid);
+          // the law on every slot of the chunk; results kept where the pair touches
 #if defined(__AVX512F__)
         if constexpr (!kAnyFixed)
           gather_slots_vector<D, kPerPair>(slots, k0, count, blk);
