@@ -11,7 +11,7 @@
 //                       reduction, no integration (it also rebuilds the walls' candidate
 //                       lists, an O(N x walls) pass the step does not make)
 //   step_compact2d/c    Simulation<2>::step on c x c disks of the 2D compact
-//   step_*_threads/../t the 28^3 and 316^2 steps on t engine threads (wall time)
+//   step_*_threads/../t the 16^3, 28^3, 46^3 and 316^2 steps on t engine threads (wall time)
 //
 // Counters: ns_per_contact = time / (particle + wall contacts), ns_per_particle = time / N.
 #include <benchmark/benchmark.h>
@@ -131,8 +131,12 @@ BENCHMARK(step_compact2d)
     ->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", minimum);
 BENCHMARK(step_fcc3d_threads)
+    ->Args({16, 1})
+    ->Args({16, 2})
     ->Args({28, 1})
     ->Args({28, 2})
+    ->Args({46, 1})
+    ->Args({46, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->ComputeStatistics("min", minimum);

@@ -287,6 +287,16 @@ double Simulation<D>::thermal_step_limit() const {
 }
 
 template <int D>
+const std::uint32_t* Simulation<D>::thread_split(int nt) {
+  const auto n = static_cast<std::uint64_t>(particles.size());
+  if (m_thread_split.size() != static_cast<std::size_t>(nt) + 1 || m_thread_split[nt] != n) {
+    m_thread_split.resize(nt + 1);
+    for (int t = 0; t <= nt; ++t) m_thread_split[t] = static_cast<std::uint32_t>(n * t / nt);
+  }
+  return m_thread_split.data();
+}
+
+template <int D>
 void Simulation<D>::compute_forces(double dt_history, bool kick) {
   auto& p = particles;
   const std::size_t n = p.size();
@@ -303,23 +313,28 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
   m_acc_reusable = std::exchange(m_acc_zero, false) && m_acc.size() == static_cast<std::size_t>(np);
   m_acc.resize(np);
   m_tally.assign(np, Tally{});
-  // row split: equal pair counts per part (deterministic for a given thread count), and
-  // the row of each list slot
+  // row split: each thread's particles in parts of equal pair counts (deterministic for a
+  // given thread count), and the row of each list slot
   if (m_split_builds != m_list.builds() || m_row_split.size() != static_cast<std::size_t>(np) + 1) {
     const auto& offsets = m_list.offsets();
     m_pair_row.resize(m_list.pairs());
     for (std::size_t i = 0; i < n; ++i)
       std::fill(m_pair_row.begin() + offsets[i], m_pair_row.begin() + offsets[i + 1],
                 static_cast<std::uint32_t>(i));
+    // thread t's own parts split its particles (thread_split) into equal pair counts
+    const std::uint32_t* range = thread_split(nt);
+    const int k = np / nt;
     m_row_split.assign(np + 1, 0);
     m_row_split[np] = static_cast<std::uint32_t>(n);
-    if (n > 0) {
-      const double total = offsets[n];
-      for (int t = 1; t < np; ++t) {
-        const auto target = static_cast<std::uint32_t>(total * t / np);
+    for (int t = 0; t < nt && n > 0; ++t) {
+      const std::uint32_t lo = range[t], hi = range[t + 1];
+      const double first = offsets[lo], pairs = static_cast<double>(offsets[hi]) - offsets[lo];
+      m_row_split[t * k] = lo;
+      for (int j = 1; j < k; ++j) {
+        const auto target = static_cast<std::uint32_t>(first + pairs * j / k);
         const auto row = static_cast<std::uint32_t>(
-            std::lower_bound(offsets.begin(), offsets.end() - 1, target) - offsets.begin());
-        m_row_split[t] = std::max(m_row_split[t - 1], row);
+            std::lower_bound(offsets.begin() + lo, offsets.begin() + hi, target) - offsets.begin());
+        m_row_split[t * k + j] = std::max(m_row_split[t * k + j - 1], row);
       }
     }
     // the particles each part's accumulators cover: its rows and their partners (j > i),
@@ -358,7 +373,6 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
 template <int D>
 void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
   auto& p = particles;
-  const long n = static_cast<long>(p.size());
   const Vec<D> g = params.gravity;
   const std::uint8_t* flags = p.flags.data();
   const std::uint32_t* acc_lo = m_acc_lo.data();
@@ -377,31 +391,34 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
   double* __restrict heat_pending = p.heat_pending.data();
   const double* __restrict mass = p.mass.data();
   const double* __restrict inertia = p.inertia.data();
-#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static)
-  for (long li = 0; li < n; ++li) {
-    const auto i = static_cast<std::uint32_t>(li);
-    // the parts' pair sums, in part order: the part of row i and the earlier ones that
-    // reach i (acc_hi is non-decreasing); then the walls'. Zeroes what it read, for the next
-    // evaluation (every part's entry for i is read here, once).
-    int last = static_cast<int>(std::upper_bound(split + 1, split + np, i) - (split + 1));
-    int first = last;
-    while (first > 0 && acc_hi[first - 1] > i) --first;
-    Acc s{};
-    for (int t = first; t <= last; ++t) {
-      Acc& a = m_acc[t][i - acc_lo[t]];
-      s.add(a);
-      a = Acc{};
-    }
-    for (std::uint32_t e = entry_offsets[i]; e < entry_offsets[i + 1]; ++e)
-      s.add(m_wall_acc[entry_wall[e]][entry_slot[e]]);
-    const Vec<D> fi = mass[i] * g + s.f;
-    f[i] = fi;
-    torque[i] = s.torque;
-    heat_rate[i] = s.heat_rate;
-    heat_pending[i] += s.heat_pending;
-    if (kick_dt > 0.0 && !(flags[i] & kFixedMotion)) {  // the step's second half-kick
-      v[i] += (kick_dt / mass[i]) * fi;
-      w[i] += (kick_dt / inertia[i]) * s.torque;
+  const std::uint32_t* range = thread_split(nt);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    const int thread = nt > 1 ? omp_get_thread_num() : 0;
+    for (std::uint32_t i = range[thread]; i < range[thread + 1]; ++i) {
+      // the parts' pair sums, in part order: the part of row i and the earlier ones that
+      // reach i (acc_hi is non-decreasing); then the walls'. Zeroes what it read, for the next
+      // evaluation (every part's entry for i is read here, once).
+      int last = static_cast<int>(std::upper_bound(split + 1, split + np, i) - (split + 1));
+      int first = last;
+      while (first > 0 && acc_hi[first - 1] > i) --first;
+      Acc s{};
+      for (int t = first; t <= last; ++t) {
+        Acc& a = m_acc[t][i - acc_lo[t]];
+        s.add(a);
+        a = Acc{};
+      }
+      for (std::uint32_t e = entry_offsets[i]; e < entry_offsets[i + 1]; ++e)
+        s.add(m_wall_acc[entry_wall[e]][entry_slot[e]]);
+      const Vec<D> fi = mass[i] * g + s.f;
+      f[i] = fi;
+      torque[i] = s.torque;
+      heat_rate[i] = s.heat_rate;
+      heat_pending[i] += s.heat_pending;
+      if (kick_dt > 0.0 && !(flags[i] & kFixedMotion)) {  // the step's second half-kick
+        v[i] += (kick_dt / mass[i]) * fi;
+        w[i] += (kick_dt / inertia[i]) * s.torque;
+      }
     }
   }
   m_acc_zero = true;
@@ -430,7 +447,6 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
 template <int D>
 void Simulation<D>::update_temperatures(double dt_thermal) {
   auto& p = particles;
-  const std::size_t n = p.size();
   // a step within the bound needs no pass over the contacts for the exact limit
   const double bound = thermal_step_bound();
   const double limit = dt_thermal <= bound ? bound : thermal_step_limit();
@@ -446,7 +462,6 @@ void Simulation<D>::update_temperatures(double dt_thermal) {
   }
   const double h = dt_thermal / substeps;
   const int nt = thread_count();
-  const long ln = static_cast<long>(n);
   for (int s = 0; s < substeps; ++s) {
     if (s > 0) conduction_rates_from_graph();
     // walls first, from the same temperatures that produced the particles' heat rates
@@ -469,15 +484,19 @@ void Simulation<D>::update_temperatures(double dt_thermal) {
       w.heat += heat;
     }
     double to_thermostats = 0.0;
-#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(+ : to_thermostats)
-    for (long i = 0; i < ln; ++i) {
-      const double joules = p.heat_rate[i] * h + (s == 0 ? p.heat_pending[i] : 0.0);
-      if (s == 0) p.heat_pending[i] = 0.0;
-      if (p.fixed_temperature(i)) {
-        to_thermostats += joules;
-        continue;
+    const std::uint32_t* range = thread_split(nt);
+#pragma omp parallel num_threads(nt) if (nt > 1) reduction(+ : to_thermostats)
+    {
+      const int thread = nt > 1 ? omp_get_thread_num() : 0;
+      for (std::uint32_t i = range[thread]; i < range[thread + 1]; ++i) {
+        const double joules = p.heat_rate[i] * h + (s == 0 ? p.heat_pending[i] : 0.0);
+        if (s == 0) p.heat_pending[i] = 0.0;
+        if (p.fixed_temperature(i)) {
+          to_thermostats += joules;
+          continue;
+        }
+        p.temperature[i] += joules / p.heat_capacity[i];
       }
-      p.temperature[i] += joules / p.heat_capacity[i];
     }
     m_heat_thermostats += to_thermostats;
   }

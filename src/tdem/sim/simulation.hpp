@@ -143,6 +143,10 @@ class Simulation {
   /// whether the list needs a rebuild; with dt > 0 the step's first half-kick and drift in
   /// the same pass.
   void pack_records(double dt);
+  /// The particles of each of nt threads (nt + 1 bounds, equal counts): thread t's share of
+  /// every particle pass (records, reduction, temperatures), of the walls' candidate slots,
+  /// and the rows of its own parts of the pair kernel.
+  const std::uint32_t* thread_split(int nt);
   /// No rolling resistance: the vectorised contact law over chunks of list slots, reading and
   /// writing the history columns in place (kPerPair: several materials, constants per pair;
   /// kAnyFixed: some particles are held; single_material: the one material otherwise).
@@ -153,9 +157,17 @@ class Simulation {
   void wall_kernel(double dt_history);            // simulation_walls.cpp
   void wall_kernel_chunked(double dt_history);    // the vector law, no rolling resistance
   void wall_kernel_reference(double dt_history);  // the scalar loop over evaluate_contact
-  /// body(k, thread, accumulators, tally, contacts, max_overlap_ratio) for every wall k, one
-  /// thread per wall, after zeroing the wall's force and contact count; the counts go to
-  /// m_stats.
+  /// A thread's sums on one wall in a force evaluation (added into the wall in thread order).
+  struct alignas(64) WallPartial {
+    Vec<D> force{};     // [N]
+    int contacts = 0;   // touching particles
+    double heat = 0.0;  // [J]
+  };
+  /// body(k, thread, s_begin, s_end, accumulators, tally, partial, contacts,
+  /// max_overlap_ratio) on every wall k and thread: the wall's candidate slots
+  /// [s_begin, s_end) are those of the thread's particles (thread_split), their accumulators
+  /// zeroed; the walls' forces, contact counts and heat are the partials' sums, the counts
+  /// go to m_stats.
   template <class Body>
   void for_each_wall(Body&& body);
   /// Contact area of a particle of radius r with a wall at overlap delta [m^2] (2D: times
@@ -252,8 +264,8 @@ class Simulation {
   /// normal) through evaluate_contact, into a, tl, the wall and the counts (the reference
   /// kernel, and the vector kernel for a centre on or beyond the wall surface).
   void wall_contact_scalar(std::size_t k, std::uint32_t s, std::uint32_t i, ContactInput<D> in,
-                           double dt, Acc& a, Tally& tl, double& wall_heat, long& contacts,
-                           double& max_ratio);
+                           double dt, Acc& a, Tally& tl, WallPartial& wp, double& wall_heat,
+                           long& contacts, double& max_ratio);
 
   NeighborList<D> m_list;
   std::vector<Hot> m_hot;
@@ -279,7 +291,7 @@ class Simulation {
   std::vector<std::uint32_t> m_pair_row;  // row (particle i) of each list slot
   /// A thread's buffers of the walls' vector kernel: one chunk's histories, and per lane the
   /// particle and its candidate slot.
-  struct WallScratch {
+  struct alignas(64) WallScratch {  // (a cache line apart: the threads write theirs per lane)
     ContactHistoryColumns<D> history;
     std::uint32_t particle[kPairChunk];
     std::uint32_t slot[kPairChunk];
@@ -287,6 +299,8 @@ class Simulation {
   std::vector<WallScratch> m_wall_scratch;    // per thread
   std::vector<PairChunkParams> m_pair_table;  // per material pair (a * n + b)
   std::vector<std::uint32_t> m_row_split;     // rows of part t: [split[t], split[t+1])
+  std::vector<std::uint32_t> m_thread_split;  // particles of thread t (thread_split)
+  std::vector<WallPartial> m_wall_partial;    // per thread and wall (t * walls + k)
   long m_split_builds = -1;
   /// Per wall, the candidate particles (ascending ids); slot s of wall k is particle
   /// m_wall_candidates[k][s], and the three per-slot arrays below have the list's length.

@@ -367,34 +367,38 @@ void Simulation<D>::pack_records(double dt) {
   int mat_lo = std::numeric_limits<int>::max(), mat_hi = std::numeric_limits<int>::lowest();
   const int nt = thread_count();
   const bool check_list = !moved;
-#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) \
-    reduction(||                                                      \
-              : any_fixed, moved) reduction(min                       \
-                                            : mat_lo) reduction(max   \
-                                                                : mat_hi)
-  for (long i = 0; i < n; ++i) {
-    const bool fixed = flags[i] & kFixedMotion;
-    Vec<D> xi = x[i], vi = v[i];
-    Spin<D> wi = w[i];
-    if (dt > 0.0 && !fixed) {  // first half-kick and drift
-      vi += (0.5 * dt / mass[i]) * f[i];
-      wi += (0.5 * dt / inertia[i]) * torque[i];
-      xi += dt * vi;
-      v[i] = vi;
-      w[i] = wi;
-      x[i] = xi;
+  const std::uint32_t* range = thread_split(nt);  // (the reduction's, the walls')
+#pragma omp parallel num_threads(nt) if (nt > 1) reduction(||                                      \
+                                                           : any_fixed, moved) reduction(min       \
+                                                                                         : mat_lo) \
+    reduction(max                                                                                  \
+              : mat_hi)
+  {
+    const int thread = nt > 1 ? omp_get_thread_num() : 0;
+    for (std::uint32_t i = range[thread]; i < range[thread + 1]; ++i) {
+      const bool fixed = flags[i] & kFixedMotion;
+      Vec<D> xi = x[i], vi = v[i];
+      Spin<D> wi = w[i];
+      if (dt > 0.0 && !fixed) {  // first half-kick and drift
+        vi += (0.5 * dt / mass[i]) * f[i];
+        wi += (0.5 * dt / inertia[i]) * torque[i];
+        xi += dt * vi;
+        v[i] = vi;
+        w[i] = wi;
+        x[i] = xi;
+      }
+      Hot& h = hot[i];
+      h.x = xi;
+      h.r = radius[i];
+      h.v = vi;
+      h.temperature = temperature[i];
+      h.w = wi;
+      h.mass = mass[i];
+      any_fixed = any_fixed || fixed;
+      mat_lo = std::min(mat_lo, material[i]);
+      mat_hi = std::max(mat_hi, material[i]);
+      moved = moved || (check_list && m_list.moved_too_far(i, xi, h.r));
     }
-    Hot& h = hot[i];
-    h.x = xi;
-    h.r = radius[i];
-    h.v = vi;
-    h.temperature = temperature[i];
-    h.w = wi;
-    h.mass = mass[i];
-    any_fixed = any_fixed || fixed;
-    mat_lo = std::min(mat_lo, material[i]);
-    mat_hi = std::max(mat_hi, material[i]);
-    moved = moved || (check_list && m_list.moved_too_far(i, xi, h.r));
   }
   m_list_outdated = moved;
   m_any_fixed_motion = any_fixed;

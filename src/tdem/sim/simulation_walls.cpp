@@ -29,20 +29,43 @@ template <int D>
 template <class Body>
 void Simulation<D>::for_each_wall(Body&& body) {
   const int nt = m_threads;
-  const long n_walls = static_cast<long>(walls.size());
+  const std::size_t n_walls = walls.size();
+  const std::uint32_t* range = thread_split(nt);
   long wall_contacts = 0;
   double max_ratio = 0.0;
-  m_wall_acc.resize(walls.size());
-  // wall k on thread k mod nt (deterministic), into the wall's accumulators (one per
-  // candidate slot; the reduction adds them to the particles) and the thread's tally
-#pragma omp parallel for num_threads(nt) if (nt > 1 && n_walls > 1) schedule(static, 1) \
-    reduction(+ : wall_contacts) reduction(max : max_ratio)
-  for (long k = 0; k < n_walls; ++k) {
-    const int t = nt > 1 && n_walls > 1 ? omp_get_thread_num() : 0;
-    walls[k].force = Vec<D>{};
-    walls[k].contacts = 0;
-    m_wall_acc[k].assign(m_wall_candidates[k].size(), Acc{});
-    body(k, t, m_wall_acc[k].data(), m_tally[t], wall_contacts, max_ratio);
+  m_wall_acc.resize(n_walls);
+  for (std::size_t k = 0; k < n_walls; ++k) m_wall_acc[k].resize(m_wall_candidates[k].size());
+  m_wall_partial.assign(static_cast<std::size_t>(nt) * n_walls, WallPartial{});
+  // Thread t takes, on every wall, the candidate slots of its own particles (the candidates
+  // ascend): the records it reads and the accumulators it fills are those of the particles
+  // its particle passes cover, so that they stay in its core's caches. The walls' sums
+  // are added in thread order.
+#pragma omp parallel num_threads(nt) if (nt > 1) reduction(+ : wall_contacts) \
+    reduction(max : max_ratio)
+  {
+    const int t = nt > 1 ? omp_get_thread_num() : 0;
+    for (std::size_t k = 0; k < n_walls; ++k) {
+      const auto& c = m_wall_candidates[k];
+      const auto s_begin =
+          static_cast<std::uint32_t>(std::lower_bound(c.begin(), c.end(), range[t]) - c.begin());
+      const auto s_end = static_cast<std::uint32_t>(
+          std::lower_bound(c.begin() + s_begin, c.end(), range[t + 1]) - c.begin());
+      Acc* acc = m_wall_acc[k].data();
+      std::fill(acc + s_begin, acc + s_end, Acc{});
+      body(k, t, s_begin, s_end, acc, m_tally[t], m_wall_partial[t * n_walls + k], wall_contacts,
+           max_ratio);
+    }
+  }
+  for (std::size_t k = 0; k < n_walls; ++k) {
+    Wall<D>& w = walls[k];
+    w.force = Vec<D>{};
+    w.contacts = 0;
+    for (int t = 0; t < nt; ++t) {
+      const WallPartial& wp = m_wall_partial[t * n_walls + k];
+      w.force += wp.force;
+      w.contacts += wp.contacts;
+      w.heat += wp.heat;
+    }
   }
   m_stats.wall_contacts += wall_contacts;
   m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, max_ratio);
@@ -72,9 +95,10 @@ void Simulation<D>::wall_release(std::size_t k, std::uint32_t s, std::uint32_t i
 template <int D>
 void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t s, std::uint32_t i,
                                         ContactInput<D> in, double dt, Acc& a, Tally& tl,
-                                        double& wall_heat, long& contacts, double& max_ratio) {
+                                        WallPartial& wp, double& wall_heat, long& contacts,
+                                        double& max_ratio) {
   const auto& p = particles;
-  Wall<D>& w = walls[k];
+  const Wall<D>& w = walls[k];
   const Hot& hi = m_hot[i];
   in.r_i = hi.r;
   in.r_j = 0.0;
@@ -88,8 +112,8 @@ void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t s, std::uin
   const ContactOutput<D> out = evaluate_contact(in, pp, params.contact, m_wall_history[k][s], dt);
   a.f += out.force;
   a.torque += out.torque_i;
-  w.force -= out.force;
-  ++w.contacts;
+  wp.force -= out.force;
+  ++wp.contacts;
   ++contacts;
   tl.elastic += out.elastic_energy;
   max_ratio = std::max(max_ratio, in.delta / in.r_i);
@@ -125,14 +149,15 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
   const int nt = m_threads;
   if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
   if (m_wall_scratch.size() < static_cast<std::size_t>(nt)) m_wall_scratch.resize(nt);
-  for_each_wall([&](long k, int t, Acc* acc, Tally& tl, long& wall_contacts, double& max_ratio) {
+  for_each_wall([&](std::size_t k, int t, std::uint32_t s_begin, std::uint32_t s_end, Acc* acc,
+                    Tally& tl, WallPartial& wp, long& wall_contacts, double& max_ratio) {
     PairBlock<D>& blk = m_blocks[t];
     WallScratch& scratch = m_wall_scratch[t];
     if (scratch.history.size() != kPairChunk) scratch.history.assign_empty(kPairChunk);
     PairSlots<D> slots{};
     slots.use_history(scratch.history);
 
-    Wall<D>& w = walls[k];
+    const Wall<D>& w = walls[k];
     const auto& candidates = m_wall_candidates[k];
     // per candidate slot s (particle candidates[s])
     ContactHistory<D>* hist = m_wall_history[k].data();
@@ -156,8 +181,8 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
         } else {
           a.torque += blk.torque_i[0][l];
         }
-        w.force -= f;
-        ++w.contacts;
+        wp.force -= f;
+        ++wp.contacts;
         ++wall_contacts;
         max_ratio = std::max(max_ratio, blk.overlap_ratio[l]);
         tl.elastic += blk.elastic[l];
@@ -182,8 +207,7 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
       count = 0;
     };
 
-    const auto n_slots = static_cast<std::uint32_t>(candidates.size());
-    for (std::uint32_t s = 0; s < n_slots; ++s) {
+    for (std::uint32_t s = s_begin; s < s_end; ++s) {
       const std::uint32_t i = candidates[s];
       const Hot& hi = m_hot[i];
       wall_h[s] = 0.0;
@@ -198,7 +222,7 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
         ContactInput<D> in;
         in.delta = delta;
         in.n = n;
-        wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wall_heat, wall_contacts, max_ratio);
+        wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat, wall_contacts, max_ratio);
         continue;
       }
       // the wall as a partner of radius 0 at the contact point: d = n (R - delta)
@@ -225,22 +249,22 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
       if (++count == kPairChunk) flush();
     }
     if (count > 0) flush();
-    w.heat += wall_heat;
+    wp.heat += wall_heat;
   });
 }
 
 template <int D>
 void Simulation<D>::wall_kernel_reference(double dt) {
-  for_each_wall([&](long k, int, Acc* acc, Tally& tl, long& wall_contacts, double& max_ratio) {
-    Wall<D>& w = walls[k];
+  for_each_wall([&](std::size_t k, int, std::uint32_t s_begin, std::uint32_t s_end, Acc* acc,
+                    Tally& tl, WallPartial& wp, long& wall_contacts, double& max_ratio) {
+    const Wall<D>& w = walls[k];
     const auto& candidates = m_wall_candidates[k];
     // per candidate slot s (particle candidates[s])
     const ContactHistory<D>* hist = m_wall_history[k].data();
     double* wall_h = m_wall_conductance[k].data();
     double* wall_q = m_wall_flux[k].data();
     double wall_heat = 0.0;
-    const auto n_slots = static_cast<std::uint32_t>(candidates.size());
-    for (std::uint32_t s = 0; s < n_slots; ++s) {
+    for (std::uint32_t s = s_begin; s < s_end; ++s) {
       const std::uint32_t i = candidates[s];
       const Hot& hi = m_hot[i];
       ContactInput<D> in;
@@ -250,9 +274,9 @@ void Simulation<D>::wall_kernel_reference(double dt) {
         if (hist[s].active()) wall_release(k, s, i, in.n, dt, acc[s], tl, wall_heat);
         continue;
       }
-      wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wall_heat, wall_contacts, max_ratio);
+      wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat, wall_contacts, max_ratio);
     }
-    w.heat += wall_heat;
+    wp.heat += wall_heat;
   });
 }
 

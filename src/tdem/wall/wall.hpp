@@ -13,7 +13,7 @@ enum class WallKind { plane, cylinder };
 enum class WallThermal { adiabatic, fixed_temperature, heat_flux };
 
 template <int D>
-struct Wall {
+struct alignas(64) Wall {
   std::string name;
   WallKind kind = WallKind::plane;
   Vec<D> point{};       ///< a point on the plane, or on the cylinder axis [m]
