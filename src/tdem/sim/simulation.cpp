@@ -110,7 +110,11 @@ void Simulation<D>::step() {
   }
 
   if (m_list_outdated) m_list.build(p.x, p.radius);  // (the test ran in pack_records)
-  compute_forces(dt, true);                          // with the second half-kick of the particles
+  // with the second half-kick of the particles, and the thermal step when one sub-step
+  // within the stability bound makes it
+  const bool thermal_due = params.thermal && (m_steps + 1) % params.thermal_interval == 0;
+  const double dt_thermal = dt * params.thermal_interval;
+  compute_forces(dt, true, thermal_due ? dt_thermal : 0.0);
 
   for (std::size_t k = 0; k < walls.size(); ++k) {
     Wall<D>& w = walls[k];
@@ -126,8 +130,8 @@ void Simulation<D>::step() {
 
   ++m_steps;
   m_time += dt;
-  if (params.thermal && m_steps % params.thermal_interval == 0) {
-    update_temperatures(dt * params.thermal_interval);
+  if (thermal_due) {
+    if (!m_temperatures_updated) update_temperatures(dt_thermal);
     if (params.thermal_expansion) apply_thermal_expansion();
   }
 }
@@ -297,7 +301,7 @@ const std::uint32_t* Simulation<D>::thread_split(int nt) {
 }
 
 template <int D>
-void Simulation<D>::compute_forces(double dt_history, bool kick) {
+void Simulation<D>::compute_forces(double dt_history, bool kick, double thermal_dt) {
   auto& p = particles;
   const std::size_t n = p.size();
   const int nt = thread_count();
@@ -366,13 +370,39 @@ void Simulation<D>::compute_forces(double dt_history, bool kick) {
     for (int b = 0; b < n_mat; ++b) m_pair_table[a * n_mat + b] = pair_constants(a, b);
   pair_kernel(dt_history);
   wall_kernel(dt_history);
-  reduce_accumulators(nt, np, kick ? 0.5 * dt_history : 0.0);
+  reduce_accumulators(nt, np, kick ? 0.5 * dt_history : 0.0, thermal_dt);
   m_records_current = false;  // until the next pack_records
 }
 
 template <int D>
-void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
+void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double thermal_dt) {
   auto& p = particles;
+  // the tallies first: the largest conductance decides whether the thermal step of
+  // thermal_dt can be made in this pass (one sub-step within the stability bound)
+  double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
+  m_conductance_max = 0.0;
+  for (const Tally& tl : m_tally) {
+    m_conductance_max = std::max(m_conductance_max, tl.max_conductance);
+    elastic += tl.elastic;
+    friction += tl.friction;
+    damping += tl.damping;
+    stiffness += tl.stiffness;
+  }
+  m_elastic = elastic;
+  if (params.frictional_heat)
+    m_friction_heat += friction;
+  else
+    m_dissipated += friction;
+  if (params.damping_heat)
+    m_damping_heat += damping;
+  else
+    m_dissipated += damping;
+  m_dissipated += stiffness;
+  m_mindlin_work += stiffness;
+  const double h = thermal_dt > 0.0 && thermal_dt <= thermal_step_bound() ? thermal_dt : 0.0;
+  m_temperatures_updated = h > 0.0;
+  if (h > 0.0) exchange_wall_heat(h);  // (from the temperatures before the update)
+  double to_thermostats = 0.0;
   const Vec<D> g = params.gravity;
   const std::uint8_t* flags = p.flags.data();
   const std::uint32_t* acc_lo = m_acc_lo.data();
@@ -389,10 +419,12 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
   Spin<D>* __restrict w = p.w.data();
   double* __restrict heat_rate = p.heat_rate.data();
   double* __restrict heat_pending = p.heat_pending.data();
+  double* __restrict temperature = p.temperature.data();
+  const double* __restrict heat_capacity = p.heat_capacity.data();
   const double* __restrict mass = p.mass.data();
   const double* __restrict inertia = p.inertia.data();
   const std::uint32_t* range = thread_split(nt);
-#pragma omp parallel num_threads(nt) if (nt > 1)
+#pragma omp parallel num_threads(nt) if (nt > 1) reduction(+ : to_thermostats)
   {
     const int thread = nt > 1 ? omp_get_thread_num() : 0;
     for (std::uint32_t i = range[thread]; i < range[thread + 1]; ++i) {
@@ -419,29 +451,40 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt) {
         v[i] += (kick_dt / mass[i]) * fi;
         w[i] += (kick_dt / inertia[i]) * s.torque;
       }
+      if (h > 0.0) {  // the thermal step, as update_temperatures makes it with one sub-step
+        const double joules = s.heat_rate * h + heat_pending[i];
+        heat_pending[i] = 0.0;
+        if (flags[i] & kFixedTemperature)
+          to_thermostats += joules;
+        else
+          temperature[i] += joules / heat_capacity[i];
+      }
     }
   }
   m_acc_zero = true;
-  double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
-  m_conductance_max = 0.0;
-  for (const Tally& tl : m_tally) {
-    m_conductance_max = std::max(m_conductance_max, tl.max_conductance);
-    elastic += tl.elastic;
-    friction += tl.friction;
-    damping += tl.damping;
-    stiffness += tl.stiffness;
+  m_heat_thermostats += to_thermostats;
+}
+
+template <int D>
+void Simulation<D>::exchange_wall_heat(double h) {
+  const double* temperature = particles.temperature.data();
+  // (one thread: a wall has a surface's worth of candidates, too few for a parallel region)
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    Wall<D>& w = walls[k];
+    double heat = 0.0;
+    // over the wall's candidate slots (particle c[s]), in ascending particle order
+    const std::uint32_t* c = m_wall_candidates[k].data();
+    const double* wall_h = m_wall_conductance[k].data();
+    const double* wall_q = m_wall_flux[k].data();
+    const auto n_slots = static_cast<long>(m_wall_candidates[k].size());
+    if (w.thermal == WallThermal::fixed_temperature) {
+      for (long s = 0; s < n_slots; ++s)
+        heat += h * wall_h[s] * (temperature[c[s]] - w.temperature);
+    } else if (w.thermal == WallThermal::heat_flux) {
+      for (long s = 0; s < n_slots; ++s) heat -= h * wall_q[s];
+    }
+    w.heat += heat;
   }
-  m_elastic = elastic;
-  if (params.frictional_heat)
-    m_friction_heat += friction;
-  else
-    m_dissipated += friction;
-  if (params.damping_heat)
-    m_damping_heat += damping;
-  else
-    m_dissipated += damping;
-  m_dissipated += stiffness;
-  m_mindlin_work += stiffness;
 }
 
 template <int D>
@@ -465,24 +508,7 @@ void Simulation<D>::update_temperatures(double dt_thermal) {
   for (int s = 0; s < substeps; ++s) {
     if (s > 0) conduction_rates_from_graph();
     // walls first, from the same temperatures that produced the particles' heat rates
-    for (std::size_t k = 0; k < walls.size(); ++k) {
-      Wall<D>& w = walls[k];
-      double heat = 0.0;
-      // over the wall's candidate slots (particle c[s]), in ascending particle order
-      const std::uint32_t* c = m_wall_candidates[k].data();
-      const double* wall_h = m_wall_conductance[k].data();
-      const double* wall_q = m_wall_flux[k].data();
-      const auto n_slots = static_cast<long>(m_wall_candidates[k].size());
-      if (w.thermal == WallThermal::fixed_temperature) {
-#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(+ : heat)
-        for (long s = 0; s < n_slots; ++s)
-          heat += h * wall_h[s] * (p.temperature[c[s]] - w.temperature);
-      } else if (w.thermal == WallThermal::heat_flux) {
-#pragma omp parallel for num_threads(nt) if (nt > 1) schedule(static) reduction(+ : heat)
-        for (long s = 0; s < n_slots; ++s) heat -= h * wall_q[s];
-      }
-      w.heat += heat;
-    }
+    exchange_wall_heat(h);
     double to_thermostats = 0.0;
     const std::uint32_t* range = thread_split(nt);
 #pragma omp parallel num_threads(nt) if (nt > 1) reduction(+ : to_thermostats)

@@ -136,8 +136,10 @@ class Simulation {
   }
 
  private:
-  /// kick: the second half-kick of the step follows in the reduction pass.
-  void compute_forces(double dt_history, bool kick = false);
+  /// kick: the second half-kick of the step follows in the reduction pass; thermal_dt > 0:
+  /// so does a thermal step of thermal_dt [s] when one sub-step within the stability bound
+  /// makes it (m_temperatures_updated says whether it did).
+  void compute_forces(double dt_history, bool kick = false, double thermal_dt = 0.0);
   void pair_kernel(double dt_history);  // simulation_pairs.cpp
   /// The pair kernel's records of every particle (m_hot), any_fixed, single_material and
   /// whether the list needs a rebuild; with dt > 0 the step's first half-kick and drift in
@@ -184,10 +186,14 @@ class Simulation {
   /// m_capacity_per_slot from the list and the wall candidates.
   void count_conducting_slots();
   bool wall_candidates_valid() const;
-  /// Sums the np parts' accumulators and the walls' into the particles on nt threads (one
-  /// part: and zeroes them for the next evaluation); kick_dt > 0: the step's second
-  /// half-kick by kick_dt [s] in the same pass.
-  void reduce_accumulators(int nt, int np, double kick_dt);
+  /// Sums the np parts' accumulators and the walls' into the particles on nt threads, and
+  /// zeroes them for the next evaluation; kick_dt > 0: the step's second half-kick by
+  /// kick_dt [s] in the same pass; thermal_dt > 0: the thermal step too, when one sub-step
+  /// within thermal_step_bound() makes it (then m_temperatures_updated).
+  void reduce_accumulators(int nt, int np, double kick_dt, double thermal_dt);
+  /// The walls' share of a thermal step of h [s]: conduction to fixed-temperature walls
+  /// and the heat-flux walls' input, from the particles' current temperatures.
+  void exchange_wall_heat(double h);
   void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
   /// The conductances of the list's slots in the last force evaluation [W/K] (0 apart).
   /// H = 2 k a' and s_t = 8 G* a are both proportional to the contact radius, so the list
@@ -273,6 +279,7 @@ class Simulation {
   bool m_list_outdated = true;     // the list needs a rebuild (set by pack_records)
   bool m_acc_zero = false;         // every accumulator is zero (the reduction zeroes them)
   bool m_acc_reusable = false;     // this evaluation may skip zeroing them (set by compute_forces)
+  bool m_temperatures_updated = false;  // the last reduction made the step's thermal update
   /// parts of the pair kernel per thread (several threads): each thread runs its own, then
   /// takes the last ones left of another's (PartQueues)
   static constexpr int kPartsPerThread = 4;
