@@ -22,5 +22,9 @@ target_link_libraries(bench_scaling_3d PRIVATE tdem_lib)
 add_executable(bench_pair_loop bench_pair_loop.cpp)
 target_link_libraries(bench_pair_loop PRIVATE tdem_lib benchmark::benchmark)
 
+# the host, not the engine: how far a records-like particle pass scales from 1 to 2 threads
+add_executable(bench_stream_pass bench_stream_pass.cpp)
+target_link_libraries(bench_stream_pass PRIVATE benchmark::benchmark OpenMP::OpenMP_CXX)
+
 set_target_properties(bench_relax_2d bench_contact_kernel bench_compact_2d bench_scaling_3d
-  bench_pair_loop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  bench_pair_loop bench_stream_pass PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

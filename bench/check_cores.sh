@@ -9,14 +9,18 @@
 # VM's two vCPUs can be, without the guest being told: lscpu then shows 1 thread per core)
 # give ~2 for the vector law (both copies share one core's floating-point units) and less
 # for the scalar one, so that a 1 -> 2 thread speed-up of tdem cannot approach 2x there,
-# while a latency-bound code still gains. On a shared host the answer changes over time.
-# See docs/BENCHMARKS.md.
+# while a latency-bound code still gains. Then it runs a memory-bound pass shaped like the
+# step's records pass (bench_stream_pass, 21,952 particles, each thread its own half) on 1
+# and 2 threads: the speed-up a particle pass can have on this machine now. On a shared
+# host the answers change over time. See docs/BENCHMARKS.md.
 #
 #   bench/check_cores.sh            # BIN=path/to/bench_contact_kernel to override
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/release/bench/bench_contact_kernel}
+STREAM=${STREAM:-build/release/bench/bench_stream_pass}
 [[ -x $BIN ]] || { echo "no $BIN: build it (cmake --build --preset release --target bench_contact_kernel)" >&2; exit 1; }
+[[ -x $STREAM ]] || { echo "no $STREAM: build it (cmake --build --preset release --target bench_stream_pass)" >&2; exit 1; }
 (($(nproc) >= 2)) || { echo "one core only: nothing to compare" >&2; exit 1; }
 
 ns() {  # ns per contact of one benchmark on core $2
@@ -38,4 +42,16 @@ b, a0, a1, b0, b1 = sys.argv[1], *map(float, sys.argv[2:])
 print(f"{b:<30} {a0:8.2f} / {a1:7.2f} {b0:8.2f} / {b1:7.2f} {b0 / a0:9.2f} / {b1 / a1:4.2f}")
 PY
 done
+pass_ns() {  # ns per particle of the records-like pass on $1 threads
+  "$STREAM" --benchmark_filter="^stream_pass/21952/$1/" --benchmark_min_time=1 2>/dev/null |
+    sed -n 's/.*ns_per_particle=\([0-9.]*\)ns.*/\1/p'
+}
+p1=$(pass_ns 1)
+p2=$(pass_ns 2)
+python3 - "$p1" "$p2" <<'PY'
+import sys
+p1, p2 = map(float, sys.argv[1:])
+print(f"records-like pass, 21,952 particles: {p1:.2f} ns per particle on 1 thread, "
+      f"{p2:.2f} on 2: {p1 / p2:.2f}x")
+PY
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(date -u '+%F %H:%M UTC')"
