@@ -74,6 +74,16 @@ void expect_same_run(const Simulation<D>& a, const Simulation<D>& b, double rel)
   EXPECT_NEAR(a.closure_error(), b.closure_error(), scale * rel);
   EXPECT_EQ(a.stats().particle_contacts, b.stats().particle_contacts);
   EXPECT_EQ(a.stats().wall_contacts, b.stats().wall_contacts);
+  // each wall's force, contacts and heat (with several threads, sums of the threads' parts)
+  ASSERT_EQ(a.walls.size(), b.walls.size());
+  for (std::size_t k = 0; k < a.walls.size(); ++k) {
+    const Wall<D>&wa = a.walls[k], &wb = b.walls[k];
+    EXPECT_EQ(wa.contacts, wb.contacts) << "wall " << k;
+    const double f_scale = norm(wa.force) + norm(wb.force);
+    for (int d = 0; d < D; ++d)
+      EXPECT_NEAR(wa.force[d], wb.force[d], f_scale * rel) << "wall " << k;
+    EXPECT_NEAR(wa.heat, wb.heat, (std::abs(wa.heat) + std::abs(wb.heat)) * rel) << "wall " << k;
+  }
 }
 
 }  // namespace tdem::test
