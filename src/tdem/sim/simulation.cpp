@@ -368,8 +368,9 @@ void Simulation<D>::compute_forces(double dt_history, bool kick, double thermal_
   m_pair_table.resize(static_cast<std::size_t>(n_mat) * n_mat);
   for (int a = 0; a < n_mat; ++a)
     for (int b = 0; b < n_mat; ++b) m_pair_table[a * n_mat + b] = pair_constants(a, b);
-  pair_kernel(dt_history);
-  wall_kernel(dt_history);
+  prepare_walls();
+  pair_kernel(dt_history);  // with each thread's wall slots in the same parallel region
+  finish_walls();
   reduce_accumulators(nt, np, kick ? 0.5 * dt_history : 0.0, thermal_dt);
   m_records_current = false;  // until the next pack_records
 }
@@ -381,13 +382,14 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double t
   // thermal_dt can be made in this pass (one sub-step within the stability bound)
   double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
   m_conductance_max = 0.0;
-  for (const Tally& tl : m_tally) {
-    m_conductance_max = std::max(m_conductance_max, tl.max_conductance);
-    elastic += tl.elastic;
-    friction += tl.friction;
-    damping += tl.damping;
-    stiffness += tl.stiffness;
-  }
+  for (const auto* tallies : {&m_tally, &m_wall_tally})
+    for (const Tally& tl : *tallies) {
+      m_conductance_max = std::max(m_conductance_max, tl.max_conductance);
+      elastic += tl.elastic;
+      friction += tl.friction;
+      damping += tl.damping;
+      stiffness += tl.stiffness;
+    }
   m_elastic = elastic;
   if (params.frictional_heat)
     m_friction_heat += friction;

@@ -156,22 +156,21 @@ class Simulation {
   void pair_kernel_chunked(double dt_history, int single_material);
   /// Any case: the fused scalar loop over evaluate_contact (single_material < 0: several).
   void pair_kernel_reference(double dt_history, bool any_fixed, int single_material);
-  void wall_kernel(double dt_history);            // simulation_walls.cpp
-  void wall_kernel_chunked(double dt_history);    // the vector law, no rolling resistance
-  void wall_kernel_reference(double dt_history);  // the scalar loop over evaluate_contact
+  /// The walls' part of a force evaluation (simulation_walls.cpp): prepare_walls before the
+  /// pair kernel's parallel region, walls_of_thread(t) by each thread in it before its
+  /// parts (on every wall, the candidate slots of thread t's particles), finish_walls
+  /// after it (the walls' forces, contact counts and heat: the threads' partials in thread
+  /// order; the counts to m_stats).
+  void prepare_walls();
+  void walls_of_thread(int t, double dt_history);
+  void finish_walls();
   /// A thread's sums on one wall in a force evaluation (added into the wall in thread order).
   struct alignas(64) WallPartial {
-    Vec<D> force{};     // [N]
-    int contacts = 0;   // touching particles
-    double heat = 0.0;  // [J]
+    Vec<D> force{};          // [N]
+    int contacts = 0;        // touching particles
+    double heat = 0.0;       // [J]
+    double max_ratio = 0.0;  // largest overlap / R
   };
-  /// body(k, thread, s_begin, s_end, accumulators, tally, partial, contacts,
-  /// max_overlap_ratio) on every wall k and thread: the wall's candidate slots
-  /// [s_begin, s_end) are those of the thread's particles (thread_split), their accumulators
-  /// zeroed; the walls' forces, contact counts and heat are the partials' sums, the counts
-  /// go to m_stats.
-  template <class Body>
-  void for_each_wall(Body&& body);
   /// Contact area of a particle of radius r with a wall at overlap delta [m^2] (2D: times
   /// the disk's thickness) for heat-flux walls.
   double wall_contact_area(double r, double delta) const;
@@ -270,8 +269,13 @@ class Simulation {
   /// normal) through evaluate_contact, into a, tl, the wall and the counts (the reference
   /// kernel, and the vector kernel for a centre on or beyond the wall surface).
   void wall_contact_scalar(std::size_t k, std::uint32_t s, std::uint32_t i, ContactInput<D> in,
-                           double dt, Acc& a, Tally& tl, WallPartial& wp, double& wall_heat,
-                           long& contacts, double& max_ratio);
+                           double dt, Acc& a, Tally& tl, WallPartial& wp, double& wall_heat);
+  /// Wall k's candidate slots [s_begin, s_end) on thread t: the vector law (no rolling
+  /// resistance), or the scalar loop over evaluate_contact.
+  void wall_slots_chunked(std::size_t k, int t, std::uint32_t s_begin, std::uint32_t s_end,
+                          double dt_history, Acc* acc, Tally& tl, WallPartial& wp);
+  void wall_slots_reference(std::size_t k, std::uint32_t s_begin, std::uint32_t s_end,
+                            double dt_history, Acc* acc, Tally& tl, WallPartial& wp);
 
   NeighborList<D> m_list;
   std::vector<Hot> m_hot;
@@ -293,7 +297,8 @@ class Simulation {
   std::vector<std::vector<Acc>> m_wall_acc;  // per wall, per candidate slot
   /// the walls' candidate slots of each particle (CSR, walls ascending), for the reduction
   std::vector<std::uint32_t> m_wall_entry_offsets, m_wall_entry_wall, m_wall_entry_slot;
-  std::vector<Tally> m_tally;             // per part (the walls add to the first nt)
+  std::vector<Tally> m_tally;             // per part of the pair kernel
+  std::vector<Tally> m_wall_tally;        // per thread, its wall slots'
   std::vector<PairBlock<D>> m_blocks;     // per thread: the vectorised kernel's results
   std::vector<std::uint32_t> m_pair_row;  // row (particle i) of each list slot
   /// A thread's buffers of the walls' vector kernel: one chunk's histories, and per lane the

@@ -1,10 +1,12 @@
-// Simulation<D>::wall_kernel: the particle-wall contacts of one force evaluation, one thread
-// per wall. Without rolling resistance the touching candidates of each wall go in chunks
-// through the pair kernel's vector law (pair_chunk.hpp, with the wall as a partner of radius
-// 0: R* = R_i, m* = m_i); with it, or with params.reference_pair_kernel, the scalar loop over
-// evaluate_contact (wall_kernel_reference), the reference the vector path is tested against
-// (tests/unit/test_threading.cpp). A wall's contact history, conductance and flux are kept
-// per candidate slot s (particle m_wall_candidates[k][s]), so both loops walk them in order.
+// The particle-wall contacts of one force evaluation. Each thread takes, on every wall, the
+// candidate slots of its own particles (thread_split), in the pair kernel's parallel
+// region before its parts of the pair kernel (walls_of_thread). Without rolling resistance the
+// touching candidates of each wall go in chunks through the pair kernel's vector law
+// (pair_chunk.hpp, with the wall as a partner of radius 0: R* = R_i, m* = m_i); with it, or with
+// params.reference_pair_kernel, the scalar loop over evaluate_contact (wall_slots_reference), the
+// reference the vector path is tested against (tests/unit/test_threading.cpp). A wall's contact
+// history, conductance and flux are kept per candidate slot s (particle m_wall_candidates[k][s]),
+// so both loops walk them in order.
 #include <omp.h>
 
 #include <algorithm>
@@ -18,45 +20,47 @@
 namespace tdem {
 
 template <int D>
-void Simulation<D>::wall_kernel(double dt) {
-  if (params.contact.rolling_resistance || params.reference_pair_kernel)
-    wall_kernel_reference(dt);
-  else
-    wall_kernel_chunked(dt);
-}
-
-template <int D>
-template <class Body>
-void Simulation<D>::for_each_wall(Body&& body) {
+void Simulation<D>::prepare_walls() {
   const int nt = m_threads;
   const std::size_t n_walls = walls.size();
-  const std::uint32_t* range = thread_split(nt);
-  long wall_contacts = 0;
-  double max_ratio = 0.0;
   m_wall_acc.resize(n_walls);
   for (std::size_t k = 0; k < n_walls; ++k) m_wall_acc[k].resize(m_wall_candidates[k].size());
   m_wall_partial.assign(static_cast<std::size_t>(nt) * n_walls, WallPartial{});
-  // Thread t takes, on every wall, the candidate slots of its own particles (the candidates
-  // ascend): the records it reads and the accumulators it fills are those of the particles
-  // its particle passes cover, so that they stay in its core's caches. The walls' sums
-  // are added in thread order.
-#pragma omp parallel num_threads(nt) if (nt > 1) reduction(+ : wall_contacts) \
-    reduction(max : max_ratio)
-  {
-    const int t = nt > 1 ? omp_get_thread_num() : 0;
-    for (std::size_t k = 0; k < n_walls; ++k) {
-      const auto& c = m_wall_candidates[k];
-      const auto s_begin =
-          static_cast<std::uint32_t>(std::lower_bound(c.begin(), c.end(), range[t]) - c.begin());
-      const auto s_end = static_cast<std::uint32_t>(
-          std::lower_bound(c.begin() + s_begin, c.end(), range[t + 1]) - c.begin());
-      Acc* acc = m_wall_acc[k].data();
-      std::fill(acc + s_begin, acc + s_end, Acc{});
-      body(k, t, s_begin, s_end, acc, m_tally[t], m_wall_partial[t * n_walls + k], wall_contacts,
-           max_ratio);
-    }
-  }
+  m_wall_tally.assign(nt, Tally{});
+  if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
+  if (m_wall_scratch.size() < static_cast<std::size_t>(nt)) m_wall_scratch.resize(nt);
+  thread_split(nt);
+}
+
+template <int D>
+void Simulation<D>::walls_of_thread(int t, double dt) {
+  const bool reference = params.contact.rolling_resistance || params.reference_pair_kernel;
+  const std::uint32_t* range = m_thread_split.data();
+  const std::size_t n_walls = walls.size();
+  // the candidates ascend: thread t's particles have a contiguous range of slots per wall
   for (std::size_t k = 0; k < n_walls; ++k) {
+    const auto& c = m_wall_candidates[k];
+    const auto s_begin =
+        static_cast<std::uint32_t>(std::lower_bound(c.begin(), c.end(), range[t]) - c.begin());
+    const auto s_end = static_cast<std::uint32_t>(
+        std::lower_bound(c.begin() + s_begin, c.end(), range[t + 1]) - c.begin());
+    Acc* acc = m_wall_acc[k].data();
+    std::fill(acc + s_begin, acc + s_end, Acc{});
+    WallPartial& wp = m_wall_partial[t * n_walls + k];
+    if (reference)
+      wall_slots_reference(k, s_begin, s_end, dt, acc, m_wall_tally[t], wp);
+    else
+      wall_slots_chunked(k, t, s_begin, s_end, dt, acc, m_wall_tally[t], wp);
+  }
+}
+
+template <int D>
+void Simulation<D>::finish_walls() {
+  const int nt = m_threads;
+  const std::size_t n_walls = walls.size();
+  long contacts = 0;
+  double max_ratio = 0.0;
+  for (std::size_t k = 0; k < n_walls; ++k) {  // the threads' partials, in thread order
     Wall<D>& w = walls[k];
     w.force = Vec<D>{};
     w.contacts = 0;
@@ -65,9 +69,11 @@ void Simulation<D>::for_each_wall(Body&& body) {
       w.force += wp.force;
       w.contacts += wp.contacts;
       w.heat += wp.heat;
+      contacts += wp.contacts;
+      max_ratio = std::max(max_ratio, wp.max_ratio);
     }
   }
-  m_stats.wall_contacts += wall_contacts;
+  m_stats.wall_contacts += contacts;
   m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, max_ratio);
 }
 
@@ -95,8 +101,7 @@ void Simulation<D>::wall_release(std::size_t k, std::uint32_t s, std::uint32_t i
 template <int D>
 void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t s, std::uint32_t i,
                                         ContactInput<D> in, double dt, Acc& a, Tally& tl,
-                                        WallPartial& wp, double& wall_heat, long& contacts,
-                                        double& max_ratio) {
+                                        WallPartial& wp, double& wall_heat) {
   const auto& p = particles;
   const Wall<D>& w = walls[k];
   const Hot& hi = m_hot[i];
@@ -114,9 +119,8 @@ void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t s, std::uin
   a.torque += out.torque_i;
   wp.force -= out.force;
   ++wp.contacts;
-  ++contacts;
   tl.elastic += out.elastic_energy;
-  max_ratio = std::max(max_ratio, in.delta / in.r_i);
+  wp.max_ratio = std::max(wp.max_ratio, in.delta / in.r_i);
 
   // Heat: conduction into the wall by its thermal condition, then the dissipation shares.
   if (w.thermal == WallThermal::fixed_temperature) {
@@ -140,17 +144,15 @@ void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t s, std::uin
 }
 
 template <int D>
-void Simulation<D>::wall_kernel_chunked(double dt) {
+void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_begin,
+                                       std::uint32_t s_end, double dt, Acc* acc, Tally& tl,
+                                       WallPartial& wp) {
   auto& p = particles;
   const int n_mat = materials.size();
   const PairChunkParams* table = m_pair_table.data();  // (compute_forces fills it)
   const double fh = params.frictional_heat ? 1.0 : 0.0;
   const double dh = params.damping_heat ? 1.0 : 0.0;
-  const int nt = m_threads;
-  if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
-  if (m_wall_scratch.size() < static_cast<std::size_t>(nt)) m_wall_scratch.resize(nt);
-  for_each_wall([&](std::size_t k, int t, std::uint32_t s_begin, std::uint32_t s_end, Acc* acc,
-                    Tally& tl, WallPartial& wp, long& wall_contacts, double& max_ratio) {
+  {
     PairBlock<D>& blk = m_blocks[t];
     WallScratch& scratch = m_wall_scratch[t];
     if (scratch.history.size() != kPairChunk) scratch.history.assign_empty(kPairChunk);
@@ -183,8 +185,7 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
         }
         wp.force -= f;
         ++wp.contacts;
-        ++wall_contacts;
-        max_ratio = std::max(max_ratio, blk.overlap_ratio[l]);
+        wp.max_ratio = std::max(wp.max_ratio, blk.overlap_ratio[l]);
         tl.elastic += blk.elastic[l];
         tl.friction += blk.friction[l];
         tl.damping += blk.damping[l];
@@ -222,7 +223,7 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
         ContactInput<D> in;
         in.delta = delta;
         in.n = n;
-        wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat, wall_contacts, max_ratio);
+        wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat);
         continue;
       }
       // the wall as a partner of radius 0 at the contact point: d = n (R - delta)
@@ -250,13 +251,13 @@ void Simulation<D>::wall_kernel_chunked(double dt) {
     }
     if (count > 0) flush();
     wp.heat += wall_heat;
-  });
+  }
 }
 
 template <int D>
-void Simulation<D>::wall_kernel_reference(double dt) {
-  for_each_wall([&](std::size_t k, int, std::uint32_t s_begin, std::uint32_t s_end, Acc* acc,
-                    Tally& tl, WallPartial& wp, long& wall_contacts, double& max_ratio) {
+void Simulation<D>::wall_slots_reference(std::size_t k, std::uint32_t s_begin, std::uint32_t s_end,
+                                         double dt, Acc* acc, Tally& tl, WallPartial& wp) {
+  {
     const Wall<D>& w = walls[k];
     const auto& candidates = m_wall_candidates[k];
     // per candidate slot s (particle candidates[s])
@@ -274,13 +275,17 @@ void Simulation<D>::wall_kernel_reference(double dt) {
         if (hist[s].active()) wall_release(k, s, i, in.n, dt, acc[s], tl, wall_heat);
         continue;
       }
-      wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat, wall_contacts, max_ratio);
+      wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat);
     }
     wp.heat += wall_heat;
-  });
+  }
 }
 
-template void Simulation<2>::wall_kernel(double);
-template void Simulation<3>::wall_kernel(double);
+template void Simulation<2>::prepare_walls();
+template void Simulation<3>::prepare_walls();
+template void Simulation<2>::walls_of_thread(int, double);
+template void Simulation<3>::walls_of_thread(int, double);
+template void Simulation<2>::finish_walls();
+template void Simulation<3>::finish_walls();
 
 }  // namespace tdem
