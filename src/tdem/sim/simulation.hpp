@@ -266,8 +266,9 @@ class Simulation {
   void wall_release(std::size_t k, std::uint32_t s, std::uint32_t i, const Vec<D>& n, double dt,
                     Acc& a, Tally& tl, double& wall_heat);
   /// One touching contact of particle i (candidate slot s) with wall k (in: overlap and
-  /// normal) through evaluate_contact, into a, tl, the wall and the counts (the reference
-  /// kernel, and the vector kernel for a centre on or beyond the wall surface).
+  /// normal) through evaluate_contact, into a, tl and the thread's partial wp of the wall
+  /// (the reference kernel, and the vector kernel for a centre on or beyond the wall
+  /// surface).
   void wall_contact_scalar(std::size_t k, std::uint32_t s, std::uint32_t i, ContactInput<D> in,
                            double dt, Acc& a, Tally& tl, WallPartial& wp, double& wall_heat);
   /// Wall k's candidate slots [s_begin, s_end) on thread t: the vector law (no rolling

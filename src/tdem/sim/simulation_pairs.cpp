@@ -10,9 +10,10 @@
 // touching ones (a pair that is apart gets empty history and books what releasing its
 // contact costs). scatter_slots adds the block to the part's accumulators: row i's sums stay
 // in registers while the row lasts, partner j's are added slot by slot (with AVX-512 as
-// whole accumulator rows transposed out of the block's columns). With several threads the
-// rows are split into parts (Simulation::kPartsPerThread per thread); each thread runs its
-// own first, then takes the last ones left of another's (PartQueues). Rolling resistance
+// whole accumulator rows transposed out of the block's columns). With several threads each
+// thread's particles (thread_split) are split into Simulation::kPartsPerThread parts; in the
+// one parallel region each thread first runs its own wall slots (walls_of_thread), then its
+// own parts, then takes the last ones left of another's (PartQueues). Rolling resistance
 // (or SimParams::reference_pair_kernel) takes the fused scalar loop over evaluate_contact
 // (pair_kernel_reference), the reference the vectorised paths are tested against
 // (tests/unit/test_pair_kernel.cpp, tests/unit/test_threading.cpp,

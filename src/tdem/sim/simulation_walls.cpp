@@ -152,133 +152,129 @@ void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_beg
   const PairChunkParams* table = m_pair_table.data();  // (compute_forces fills it)
   const double fh = params.frictional_heat ? 1.0 : 0.0;
   const double dh = params.damping_heat ? 1.0 : 0.0;
-  {
-    PairBlock<D>& blk = m_blocks[t];
-    WallScratch& scratch = m_wall_scratch[t];
-    if (scratch.history.size() != kPairChunk) scratch.history.assign_empty(kPairChunk);
-    PairSlots<D> slots{};
-    slots.use_history(scratch.history);
+  PairBlock<D>& blk = m_blocks[t];
+  WallScratch& scratch = m_wall_scratch[t];
+  if (scratch.history.size() != kPairChunk) scratch.history.assign_empty(kPairChunk);
+  PairSlots<D> slots{};
+  slots.use_history(scratch.history);
 
-    const Wall<D>& w = walls[k];
-    const auto& candidates = m_wall_candidates[k];
-    // per candidate slot s (particle candidates[s])
-    ContactHistory<D>* hist = m_wall_history[k].data();
-    double* wall_h = m_wall_conductance[k].data();
-    double* wall_q = m_wall_flux[k].data();
-    double wall_heat = 0.0;
-    int count = 0;
+  const Wall<D>& w = walls[k];
+  const auto& candidates = m_wall_candidates[k];
+  // per candidate slot s (particle candidates[s])
+  ContactHistory<D>* hist = m_wall_history[k].data();
+  double* wall_h = m_wall_conductance[k].data();
+  double* wall_q = m_wall_flux[k].data();
+  double wall_heat = 0.0;
+  int count = 0;
 
-    // the chunk's touching candidates through the vector law, then into the particles
-    auto flush = [&] {
-      evaluate_slots<D, true, true>(slots, 0, count, PairChunkParams{}, fh, dh, dt, blk);
-      for (int l = 0; l < count; ++l) {
-        const std::uint32_t i = scratch.particle[l], s = scratch.slot[l];
-        hist[s] = scratch.history.get(l);
-        Acc& a = acc[s];
-        Vec<D> f;
-        for (int d = 0; d < D; ++d) f[d] = blk.force[d][l];
-        a.f += f;
-        if constexpr (D == 3) {
-          for (int d = 0; d < 3; ++d) a.torque[d] += blk.torque_i[d][l];
-        } else {
-          a.torque += blk.torque_i[0][l];
-        }
-        wp.force -= f;
-        ++wp.contacts;
-        wp.max_ratio = std::max(wp.max_ratio, blk.overlap_ratio[l]);
-        tl.elastic += blk.elastic[l];
-        tl.friction += blk.friction[l];
-        tl.damping += blk.damping[l];
-        tl.stiffness += blk.stiffness[l];
-        a.heat_pending += blk.heat_i[l];
-        wall_heat += blk.heat_j[l];
-        // conduction into the wall by its thermal condition
-        if (w.thermal == WallThermal::fixed_temperature) {
-          const double g = blk.conductance[l];
-          a.heat_rate -= blk.heat_flow[l];  // g (T_i - T_wall)
-          tl.max_conductance = std::max(tl.max_conductance, g);
-          wall_h[s] = g;
-        } else if (w.thermal == WallThermal::heat_flux) {
-          const double r = m_hot[i].r;
-          const double q = w.heat_flux * wall_contact_area(r, blk.overlap_ratio[l] * r);
-          a.heat_rate += q;
-          wall_q[s] = q;
-        }
-      }
-      count = 0;
-    };
-
-    for (std::uint32_t s = s_begin; s < s_end; ++s) {
-      const std::uint32_t i = candidates[s];
-      const Hot& hi = m_hot[i];
-      wall_h[s] = 0.0;
-      wall_q[s] = 0.0;
-      double delta = 0.0;
-      Vec<D> n{};
-      if (!w.touch(hi.x, hi.r, delta, n)) {
-        if (hist[s].active()) wall_release(k, s, i, n, dt, acc[s], tl, wall_heat);
-        continue;
-      }
-      if (!(delta < hi.r)) {  // centre on or beyond the surface: no d = n (R - delta)
-        ContactInput<D> in;
-        in.delta = delta;
-        in.n = n;
-        wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat);
-        continue;
-      }
-      // the wall as a partner of radius 0 at the contact point: d = n (R - delta)
-      const int l = count;
-      for (int d = 0; d < D; ++d) {
-        blk.d[d][l] = n[d] * (hi.r - delta);
-        blk.v_rel[d][l] = hi.v[d] - w.velocity[d];
-      }
+  // the chunk's touching candidates through the vector law, then into the particles
+  auto flush = [&] {
+    evaluate_slots<D, true, true>(slots, 0, count, PairChunkParams{}, fh, dh, dt, blk);
+    for (int l = 0; l < count; ++l) {
+      const std::uint32_t i = scratch.particle[l], s = scratch.slot[l];
+      hist[s] = scratch.history.get(l);
+      Acc& a = acc[s];
+      Vec<D> f;
+      for (int d = 0; d < D; ++d) f[d] = blk.force[d][l];
+      a.f += f;
       if constexpr (D == 3) {
-        for (int d = 0; d < 3; ++d) blk.w_lever[d][l] = hi.r * hi.w[d];
+        for (int d = 0; d < 3; ++d) a.torque[d] += blk.torque_i[d][l];
       } else {
-        blk.w_lever[0][l] = hi.r * hi.w;
+        a.torque += blk.torque_i[0][l];
       }
-      blk.r_i[l] = hi.r;
-      blk.r_j[l] = 0.0;
-      blk.m_num[l] = hi.mass;
-      blk.m_den[l] = 1.0;
-      blk.touching[l] = 1.0;
-      blk.temperature_drop[l] = hi.temperature - w.temperature;
-      blk.set_params(l, table[p.material[i] * n_mat + w.material]);
-      scratch.history.set(l, hist[s]);
-      scratch.particle[l] = i;
-      scratch.slot[l] = s;
-      if (++count == kPairChunk) flush();
+      wp.force -= f;
+      ++wp.contacts;
+      wp.max_ratio = std::max(wp.max_ratio, blk.overlap_ratio[l]);
+      tl.elastic += blk.elastic[l];
+      tl.friction += blk.friction[l];
+      tl.damping += blk.damping[l];
+      tl.stiffness += blk.stiffness[l];
+      a.heat_pending += blk.heat_i[l];
+      wall_heat += blk.heat_j[l];
+      // conduction into the wall by its thermal condition
+      if (w.thermal == WallThermal::fixed_temperature) {
+        const double g = blk.conductance[l];
+        a.heat_rate -= blk.heat_flow[l];  // g (T_i - T_wall)
+        tl.max_conductance = std::max(tl.max_conductance, g);
+        wall_h[s] = g;
+      } else if (w.thermal == WallThermal::heat_flux) {
+        const double r = m_hot[i].r;
+        const double q = w.heat_flux * wall_contact_area(r, blk.overlap_ratio[l] * r);
+        a.heat_rate += q;
+        wall_q[s] = q;
+      }
     }
-    if (count > 0) flush();
-    wp.heat += wall_heat;
+    count = 0;
+  };
+
+  for (std::uint32_t s = s_begin; s < s_end; ++s) {
+    const std::uint32_t i = candidates[s];
+    const Hot& hi = m_hot[i];
+    wall_h[s] = 0.0;
+    wall_q[s] = 0.0;
+    double delta = 0.0;
+    Vec<D> n{};
+    if (!w.touch(hi.x, hi.r, delta, n)) {
+      if (hist[s].active()) wall_release(k, s, i, n, dt, acc[s], tl, wall_heat);
+      continue;
+    }
+    if (!(delta < hi.r)) {  // centre on or beyond the surface: no d = n (R - delta)
+      ContactInput<D> in;
+      in.delta = delta;
+      in.n = n;
+      wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat);
+      continue;
+    }
+    // the wall as a partner of radius 0 at the contact point: d = n (R - delta)
+    const int l = count;
+    for (int d = 0; d < D; ++d) {
+      blk.d[d][l] = n[d] * (hi.r - delta);
+      blk.v_rel[d][l] = hi.v[d] - w.velocity[d];
+    }
+    if constexpr (D == 3) {
+      for (int d = 0; d < 3; ++d) blk.w_lever[d][l] = hi.r * hi.w[d];
+    } else {
+      blk.w_lever[0][l] = hi.r * hi.w;
+    }
+    blk.r_i[l] = hi.r;
+    blk.r_j[l] = 0.0;
+    blk.m_num[l] = hi.mass;
+    blk.m_den[l] = 1.0;
+    blk.touching[l] = 1.0;
+    blk.temperature_drop[l] = hi.temperature - w.temperature;
+    blk.set_params(l, table[p.material[i] * n_mat + w.material]);
+    scratch.history.set(l, hist[s]);
+    scratch.particle[l] = i;
+    scratch.slot[l] = s;
+    if (++count == kPairChunk) flush();
   }
+  if (count > 0) flush();
+  wp.heat += wall_heat;
 }
 
 template <int D>
 void Simulation<D>::wall_slots_reference(std::size_t k, std::uint32_t s_begin, std::uint32_t s_end,
                                          double dt, Acc* acc, Tally& tl, WallPartial& wp) {
-  {
-    const Wall<D>& w = walls[k];
-    const auto& candidates = m_wall_candidates[k];
-    // per candidate slot s (particle candidates[s])
-    const ContactHistory<D>* hist = m_wall_history[k].data();
-    double* wall_h = m_wall_conductance[k].data();
-    double* wall_q = m_wall_flux[k].data();
-    double wall_heat = 0.0;
-    for (std::uint32_t s = s_begin; s < s_end; ++s) {
-      const std::uint32_t i = candidates[s];
-      const Hot& hi = m_hot[i];
-      ContactInput<D> in;
-      wall_h[s] = 0.0;
-      wall_q[s] = 0.0;
-      if (!w.touch(hi.x, hi.r, in.delta, in.n)) {
-        if (hist[s].active()) wall_release(k, s, i, in.n, dt, acc[s], tl, wall_heat);
-        continue;
-      }
-      wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat);
+  const Wall<D>& w = walls[k];
+  const auto& candidates = m_wall_candidates[k];
+  // per candidate slot s (particle candidates[s])
+  const ContactHistory<D>* hist = m_wall_history[k].data();
+  double* wall_h = m_wall_conductance[k].data();
+  double* wall_q = m_wall_flux[k].data();
+  double wall_heat = 0.0;
+  for (std::uint32_t s = s_begin; s < s_end; ++s) {
+    const std::uint32_t i = candidates[s];
+    const Hot& hi = m_hot[i];
+    ContactInput<D> in;
+    wall_h[s] = 0.0;
+    wall_q[s] = 0.0;
+    if (!w.touch(hi.x, hi.r, in.delta, in.n)) {
+      if (hist[s].active()) wall_release(k, s, i, in.n, dt, acc[s], tl, wall_heat);
+      continue;
     }
-    wp.heat += wall_heat;
+    wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat);
   }
+  wp.heat += wall_heat;
 }
 
 template void Simulation<2>::prepare_walls();
