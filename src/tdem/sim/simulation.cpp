@@ -16,8 +16,21 @@
 namespace tdem {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
+
+/// A particle's heat of one thermal step [J] (flags: its ParticleFlag bits): into its
+/// temperature [K] through its heat capacity [J/K], or to the thermostats when it is held
+/// at a fixed temperature. The reduction's thermal step and update_temperatures share it.
+inline void take_heat(std::uint8_t flags, double joules, double heat_capacity, double& temperature,
+                      double& to_thermostats) {
+  if (flags & kFixedTemperature)
+    to_thermostats += joules;
+  else
+    temperature += joules / heat_capacity;
 }
+
+constexpr double kPi = std::numbers::pi;
+
+}  // namespace
 
 template <int D>
 void Simulation<D>::setup() {
@@ -114,7 +127,7 @@ void Simulation<D>::step() {
   // within the stability bound makes it
   const bool thermal_due = params.thermal && (m_steps + 1) % params.thermal_interval == 0;
   const double dt_thermal = dt * params.thermal_interval;
-  compute_forces(dt, true, thermal_due ? dt_thermal : 0.0);
+  const bool temperatures_updated = compute_forces(dt, true, thermal_due ? dt_thermal : 0.0);
 
   for (std::size_t k = 0; k < walls.size(); ++k) {
     Wall<D>& w = walls[k];
@@ -131,7 +144,7 @@ void Simulation<D>::step() {
   ++m_steps;
   m_time += dt;
   if (thermal_due) {
-    if (!m_temperatures_updated) update_temperatures(dt_thermal);
+    if (!temperatures_updated) update_temperatures(dt_thermal);
     if (params.thermal_expansion) apply_thermal_expansion();
   }
 }
@@ -301,7 +314,7 @@ const std::uint32_t* Simulation<D>::thread_split(int nt) {
 }
 
 template <int D>
-void Simulation<D>::compute_forces(double dt_history, bool kick, double thermal_dt) {
+bool Simulation<D>::compute_forces(double dt_history, bool kick, double thermal_dt) {
   auto& p = particles;
   const std::size_t n = p.size();
   const int nt = thread_count();
@@ -371,12 +384,14 @@ void Simulation<D>::compute_forces(double dt_history, bool kick, double thermal_
   prepare_walls();
   pair_kernel(dt_history);  // with each thread's wall slots in the same parallel region
   finish_walls();
-  reduce_accumulators(nt, np, kick ? 0.5 * dt_history : 0.0, thermal_dt);
+  const bool temperatures_updated =
+      reduce_accumulators(nt, np, kick ? 0.5 * dt_history : 0.0, thermal_dt);
   m_records_current = false;  // until the next pack_records
+  return temperatures_updated;
 }
 
 template <int D>
-void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double thermal_dt) {
+bool Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double thermal_dt) {
   auto& p = particles;
   // the tallies first: the largest conductance decides whether the thermal step of
   // thermal_dt can be made in this pass (one sub-step within the stability bound)
@@ -402,7 +417,6 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double t
   m_dissipated += stiffness;
   m_mindlin_work += stiffness;
   const double h = thermal_dt > 0.0 && thermal_dt <= thermal_step_bound() ? thermal_dt : 0.0;
-  m_temperatures_updated = h > 0.0;
   if (h > 0.0) exchange_wall_heat(h);  // (from the temperatures before the update)
   double to_thermostats = 0.0;
   const Vec<D> g = params.gravity;
@@ -453,18 +467,14 @@ void Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double t
         v[i] += (kick_dt / mass[i]) * fi;
         w[i] += (kick_dt / inertia[i]) * s.torque;
       }
-      if (h > 0.0) {  // the thermal step, as update_temperatures makes it with one sub-step
-        const double joules = s.heat_rate * h + heat_pending[i];
-        heat_pending[i] = 0.0;
-        if (flags[i] & kFixedTemperature)
-          to_thermostats += joules;
-        else
-          temperature[i] += joules / heat_capacity[i];
-      }
+      if (h > 0.0)  // the thermal step, as update_temperatures makes it with one sub-step
+        take_heat(flags[i], s.heat_rate * h + std::exchange(heat_pending[i], 0.0), heat_capacity[i],
+                  temperature[i], to_thermostats);
     }
   }
   m_acc_zero = true;
   m_heat_thermostats += to_thermostats;
+  return h > 0.0;
 }
 
 template <int D>
@@ -517,13 +527,9 @@ void Simulation<D>::update_temperatures(double dt_thermal) {
     {
       const int thread = nt > 1 ? omp_get_thread_num() : 0;
       for (std::uint32_t i = range[thread]; i < range[thread + 1]; ++i) {
-        const double joules = p.heat_rate[i] * h + (s == 0 ? p.heat_pending[i] : 0.0);
-        if (s == 0) p.heat_pending[i] = 0.0;
-        if (p.fixed_temperature(i)) {
-          to_thermostats += joules;
-          continue;
-        }
-        p.temperature[i] += joules / p.heat_capacity[i];
+        const double pending = s == 0 ? std::exchange(p.heat_pending[i], 0.0) : 0.0;
+        take_heat(p.flags[i], p.heat_rate[i] * h + pending, p.heat_capacity[i], p.temperature[i],
+                  to_thermostats);
       }
     }
     m_heat_thermostats += to_thermostats;

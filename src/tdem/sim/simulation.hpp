@@ -138,8 +138,8 @@ class Simulation {
  private:
   /// kick: the second half-kick of the step follows in the reduction pass; thermal_dt > 0:
   /// so does a thermal step of thermal_dt [s] when one sub-step within the stability bound
-  /// makes it (m_temperatures_updated says whether it did).
-  void compute_forces(double dt_history, bool kick = false, double thermal_dt = 0.0);
+  /// makes it. Returns whether it did.
+  bool compute_forces(double dt_history, bool kick = false, double thermal_dt = 0.0);
   void pair_kernel(double dt_history);  // simulation_pairs.cpp
   /// The pair kernel's records of every particle (m_hot), any_fixed, single_material and
   /// whether the list needs a rebuild; with dt > 0 the step's first half-kick and drift in
@@ -188,8 +188,8 @@ class Simulation {
   /// Sums the np parts' accumulators and the walls' into the particles on nt threads, and
   /// zeroes them for the next evaluation; kick_dt > 0: the step's second half-kick by
   /// kick_dt [s] in the same pass; thermal_dt > 0: the thermal step too, when one sub-step
-  /// within thermal_step_bound() makes it (then m_temperatures_updated).
-  void reduce_accumulators(int nt, int np, double kick_dt, double thermal_dt);
+  /// within thermal_step_bound() makes it (then it returns true).
+  bool reduce_accumulators(int nt, int np, double kick_dt, double thermal_dt);
   /// The walls' share of a thermal step of h [s]: conduction to fixed-temperature walls
   /// and the heat-flux walls' input, from the particles' current temperatures.
   void exchange_wall_heat(double h);
@@ -284,7 +284,6 @@ class Simulation {
   bool m_list_outdated = true;     // the list needs a rebuild (set by pack_records)
   bool m_acc_zero = false;         // every accumulator is zero (the reduction zeroes them)
   bool m_acc_reusable = false;     // this evaluation may skip zeroing them (set by compute_forces)
-  bool m_temperatures_updated = false;  // the last reduction made the step's thermal update
   /// parts of the pair kernel per thread (several threads): each thread runs its own, then
   /// takes the last ones left of another's (PartQueues)
   static constexpr int kPartsPerThread = 4;

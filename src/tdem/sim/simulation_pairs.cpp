@@ -369,11 +369,10 @@ void Simulation<D>::pack_records(double dt) {
   const int nt = thread_count();
   const bool check_list = !moved;
   const std::uint32_t* range = thread_split(nt);  // (the reduction's, the walls')
-#pragma omp parallel num_threads(nt) if (nt > 1) reduction(||                                      \
-                                                           : any_fixed, moved) reduction(min       \
-                                                                                         : mat_lo) \
-    reduction(max                                                                                  \
-              : mat_hi)
+  // clang-format off
+#pragma omp parallel num_threads(nt) if (nt > 1) reduction(|| : any_fixed, moved) \
+    reduction(min : mat_lo) reduction(max : mat_hi)
+  // clang-format on
   {
     const int thread = nt > 1 ? omp_get_thread_num() : 0;
     for (std::uint32_t i = range[thread]; i < range[thread + 1]; ++i) {
@@ -488,8 +487,10 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
         // prefetches: 113 against 108 ns per particle-step in cell order at 1e6)
         const std::uint32_t pf = k0 + count, pf_mid = std::min(k_end, pf + kPairChunk / 2),
                             pf_end = std::min(k_end, pf + kPairChunk);
-        if (prefetch) prefetch_partners<D>(partners, slots.particle, acc, lo, pf, pf_mid);
-          // the law on every slot of the chunk; results kept where the pair touches
+        if (prefetch) {  // (braces: clang-format would indent the comment below as a body)
+          prefetch_partners<D>(partners, slots.particle, acc, lo, pf, pf_mid);
+        }
+        // the law on every slot of the chunk; results kept where the pair touches
 #if defined(__AVX512F__)
         if constexpr (!kAnyFixed)
           gather_slots_vector<D, kPerPair>(slots, k0, count, blk);
@@ -534,96 +535,94 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
 
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
-    walls_of_thread(omp_get_thread_num(), dt);  // (as in the vector kernel)
-    for (int part; (part = m_part_queues.take(omp_get_thread_num())) >= 0;) {
-      {
-        Acc* acc = thread_accumulators(part);  // particle i at acc[i - lo]
-        const std::uint32_t lo = m_acc_lo[part];
-        Tally tl{};
-        // shares the heat of one contact between i (a) and j (b); sums the causes
-        auto book = [&](Acc& a, Acc& b, double share, double friction, double damping,
-                        double stiffness) {
-          const double heat = (frictional_heat ? friction : 0.0) + (damping_heat ? damping : 0.0);
-          a.heat_pending += share * heat;
-          b.heat_pending += (1.0 - share) * heat;
-          tl.friction += friction;
-          tl.damping += damping;
-          tl.stiffness += stiffness;
-        };
-        for (std::uint32_t i = m_row_split[part]; i < m_row_split[part + 1]; ++i) {
-          const Hot hi = hot[i];
-          Acc ai{};
-          for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-            const std::uint32_t j = partners[k];
-            const Hot& hj = hot[j];
-            const Vec<D> d = hj.x - hi.x;
-            const double dist2 = norm2(d);
-            const double r_sum = hi.r + hj.r;
-            if (dist2 >= r_sum * r_sum) {
-              if (ContactHistory<D> h = history.get(k); h.active()) {
-                const ContactInput<D> in = pair_kinematics(hi, hj, d / std::sqrt(dist2));
-                const PairParams& pp = single ? pp0 : materials.pair(material[i], material[j]);
-                double damping = 0.0, stiffness = 0.0;
-                release_contact(in, h, dt, damping, stiffness);
-                history.set(k, h);
-                book(ai, acc[j - lo], pp.heat_share_i, 0.0, damping, stiffness);
-              }
-              continue;
+    const int t = omp_get_thread_num();
+    walls_of_thread(t, dt);  // (as in the vector kernel)
+    for (int part; (part = m_part_queues.take(t)) >= 0;) {
+      Acc* acc = thread_accumulators(part);  // particle i at acc[i - lo]
+      const std::uint32_t lo = m_acc_lo[part];
+      Tally tl{};
+      // shares the heat of one contact between i (a) and j (b); sums the causes
+      auto book = [&](Acc& a, Acc& b, double share, double friction, double damping,
+                      double stiffness) {
+        const double heat = (frictional_heat ? friction : 0.0) + (damping_heat ? damping : 0.0);
+        a.heat_pending += share * heat;
+        b.heat_pending += (1.0 - share) * heat;
+        tl.friction += friction;
+        tl.damping += damping;
+        tl.stiffness += stiffness;
+      };
+      for (std::uint32_t i = m_row_split[part]; i < m_row_split[part + 1]; ++i) {
+        const Hot hi = hot[i];
+        Acc ai{};
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+          const std::uint32_t j = partners[k];
+          const Hot& hj = hot[j];
+          const Vec<D> d = hj.x - hi.x;
+          const double dist2 = norm2(d);
+          const double r_sum = hi.r + hj.r;
+          if (dist2 >= r_sum * r_sum) {
+            if (ContactHistory<D> h = history.get(k); h.active()) {
+              const ContactInput<D> in = pair_kinematics(hi, hj, d / std::sqrt(dist2));
+              const PairParams& pp = single ? pp0 : materials.pair(material[i], material[j]);
+              double damping = 0.0, stiffness = 0.0;
+              release_contact(in, h, dt, damping, stiffness);
+              history.set(k, h);
+              book(ai, acc[j - lo], pp.heat_share_i, 0.0, damping, stiffness);
             }
-            const double dist = std::sqrt(dist2);
-            ContactInput<D> in;
-            in.n = d / dist;
-            in.delta = r_sum - dist;
-            in.r_i = hi.r;
-            in.r_j = hj.r;
-            in.r_eff = in.r_i * in.r_j / r_sum;
-            in.v_rel = hi.v - hj.v;
-            in.w_i = hi.w;
-            in.w_j = hj.w;
-            if (!any_fixed) {
-              in.m_eff = hi.mass * hj.mass / (hi.mass + hj.mass);
-              in.i_eff =
-                  rolling ? p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]) : 0.0;
-            } else {
-              // a held particle acts as infinitely heavy for the damping
-              const bool fi = p.fixed_motion(i), fj = p.fixed_motion(j);
-              in.m_eff = fi && fj ? hi.mass * hj.mass / (hi.mass + hj.mass)
-                         : fi     ? hj.mass
-                         : fj     ? hi.mass
-                                  : hi.mass * hj.mass / (hi.mass + hj.mass);
-              in.i_eff = fi && fj ? 0.0
-                         : fi     ? p.inertia[j]
-                         : fj     ? p.inertia[i]
-                                  : p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]);
-            }
-            const PairParams& pp = single ? pp0 : materials.pair(material[i], material[j]);
-            ContactHistory<D> h = history.get(k);
-            const ContactOutput<D> out =
-                evaluate_contact(in, pp, single ? dc0 : DampingConstants::of(pp), opt, h, dt);
-            history.set(k, h);
-
-            Acc& aj = acc[j - lo];
-            ai.f += out.force;
-            aj.f -= out.force;
-            ai.torque += out.torque_i;
-            aj.torque += out.torque_j;
-            const double q = out.conductance * (hi.temperature - hj.temperature);  // i -> j [W]
-            ai.heat_rate -= q;
-            aj.heat_rate += q;
-            tl.max_conductance = std::max(tl.max_conductance, out.conductance);
-            tl.elastic += out.elastic_energy;
-            book(ai, aj, pp.heat_share_i, out.slip_heat + out.rolling_work, out.damping_work,
-                 out.stiffness_work);
-            ++tl.contacts;
-            // max of delta / R_min without a division per contact
-            if (const double r_min = std::min(in.r_i, in.r_j);
-                in.delta > tl.max_overlap_ratio * r_min)
-              tl.max_overlap_ratio = std::max(tl.max_overlap_ratio, in.delta / r_min);
+            continue;
           }
-          acc[i - lo].add(ai);
+          const double dist = std::sqrt(dist2);
+          ContactInput<D> in;
+          in.n = d / dist;
+          in.delta = r_sum - dist;
+          in.r_i = hi.r;
+          in.r_j = hj.r;
+          in.r_eff = in.r_i * in.r_j / r_sum;
+          in.v_rel = hi.v - hj.v;
+          in.w_i = hi.w;
+          in.w_j = hj.w;
+          if (!any_fixed) {
+            in.m_eff = hi.mass * hj.mass / (hi.mass + hj.mass);
+            in.i_eff = rolling ? p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]) : 0.0;
+          } else {
+            // a held particle acts as infinitely heavy for the damping
+            const bool fi = p.fixed_motion(i), fj = p.fixed_motion(j);
+            in.m_eff = fi && fj ? hi.mass * hj.mass / (hi.mass + hj.mass)
+                       : fi     ? hj.mass
+                       : fj     ? hi.mass
+                                : hi.mass * hj.mass / (hi.mass + hj.mass);
+            in.i_eff = fi && fj ? 0.0
+                       : fi     ? p.inertia[j]
+                       : fj     ? p.inertia[i]
+                                : p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]);
+          }
+          const PairParams& pp = single ? pp0 : materials.pair(material[i], material[j]);
+          ContactHistory<D> h = history.get(k);
+          const ContactOutput<D> out =
+              evaluate_contact(in, pp, single ? dc0 : DampingConstants::of(pp), opt, h, dt);
+          history.set(k, h);
+
+          Acc& aj = acc[j - lo];
+          ai.f += out.force;
+          aj.f -= out.force;
+          ai.torque += out.torque_i;
+          aj.torque += out.torque_j;
+          const double q = out.conductance * (hi.temperature - hj.temperature);  // i -> j [W]
+          ai.heat_rate -= q;
+          aj.heat_rate += q;
+          tl.max_conductance = std::max(tl.max_conductance, out.conductance);
+          tl.elastic += out.elastic_energy;
+          book(ai, aj, pp.heat_share_i, out.slip_heat + out.rolling_work, out.damping_work,
+               out.stiffness_work);
+          ++tl.contacts;
+          // max of delta / R_min without a division per contact
+          if (const double r_min = std::min(in.r_i, in.r_j);
+              in.delta > tl.max_overlap_ratio * r_min)
+            tl.max_overlap_ratio = std::max(tl.max_overlap_ratio, in.delta / r_min);
         }
-        m_tally[part] = tl;
+        acc[i - lo].add(ai);
       }
+      m_tally[part] = tl;
     }
   }
 }
