@@ -397,14 +397,15 @@ bool Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double t
   // thermal_dt can be made in this pass (one sub-step within the stability bound)
   double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
   m_conductance_max = 0.0;
-  for (const auto* tallies : {&m_tally, &m_wall_tally})
-    for (const Tally& tl : *tallies) {
-      m_conductance_max = std::max(m_conductance_max, tl.max_conductance);
-      elastic += tl.elastic;
-      friction += tl.friction;
-      damping += tl.damping;
-      stiffness += tl.stiffness;
-    }
+  auto add_tally = [&](const Tally& tl) {
+    m_conductance_max = std::max(m_conductance_max, tl.max_conductance);
+    elastic += tl.elastic;
+    friction += tl.friction;
+    damping += tl.damping;
+    stiffness += tl.stiffness;
+  };
+  for (const Tally& tl : m_tally) add_tally(tl);
+  for (std::size_t t = 0; t < m_wall_tally.size(); ++t) add_tally(m_wall_tally[t]);
   m_elastic = elastic;
   if (params.frictional_heat)
     m_friction_heat += friction;

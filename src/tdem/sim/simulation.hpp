@@ -9,6 +9,7 @@
 #include "tdem/sim/pair_chunk.hpp"
 #include "tdem/sim/part_queues.hpp"
 #include "tdem/sim/sim_params.hpp"
+#include "tdem/sim/thread_pages.hpp"
 #include "tdem/state/material.hpp"
 #include "tdem/state/particle_store.hpp"
 #include "tdem/thermal/conductance_graph.hpp"
@@ -290,7 +291,7 @@ class Simulation {
   PartQueues m_part_queues;  // which thread runs which part of the pair kernel
   int m_threads = 1;         // threads of the current evaluation
   /// per part, per particle of [m_acc_lo, m_acc_hi) (index i - lo)
-  std::vector<std::vector<Acc>> m_acc;
+  std::vector<PageVector<Acc>> m_acc;  // (pages of their own: thread_pages.hpp)
   /// per part: the particles [lo, hi) its pair accumulators cover (its rows and their
   /// partners); only those are zeroed and reduced
   std::vector<std::uint32_t> m_acc_lo, m_acc_hi;
@@ -298,8 +299,8 @@ class Simulation {
   /// the walls' candidate slots of each particle (CSR, walls ascending), for the reduction
   std::vector<std::uint32_t> m_wall_entry_offsets, m_wall_entry_wall, m_wall_entry_slot;
   std::vector<Tally> m_tally;             // per part of the pair kernel
-  std::vector<Tally> m_wall_tally;        // per thread, its wall slots'
-  std::vector<PairBlock<D>> m_blocks;     // per thread: the vectorised kernel's results
+  PerThread<Tally> m_wall_tally;          // per thread, its wall slots'
+  PerThread<PairBlock<D>> m_blocks;       // per thread: the vectorised kernel's results
   std::vector<std::uint32_t> m_pair_row;  // row (particle i) of each list slot
   /// A thread's buffers of the walls' vector kernel: one chunk's histories, and per lane the
   /// particle and its candidate slot.
@@ -308,11 +309,11 @@ class Simulation {
     std::uint32_t particle[kPairChunk];
     std::uint32_t slot[kPairChunk];
   };
-  std::vector<WallScratch> m_wall_scratch;    // per thread
-  std::vector<PairChunkParams> m_pair_table;  // per material pair (a * n + b)
-  std::vector<std::uint32_t> m_row_split;     // rows of part t: [split[t], split[t+1])
-  std::vector<std::uint32_t> m_thread_split;  // particles of thread t (thread_split)
-  std::vector<WallPartial> m_wall_partial;    // per thread and wall (t * walls + k)
+  PerThread<WallScratch> m_wall_scratch;              // per thread
+  std::vector<PairChunkParams> m_pair_table;          // per material pair (a * n + b)
+  std::vector<std::uint32_t> m_row_split;             // rows of part t: [split[t], split[t+1])
+  std::vector<std::uint32_t> m_thread_split;          // particles of thread t (thread_split)
+  PerThread<PageVector<WallPartial>> m_wall_partial;  // per thread, per wall
   long m_split_builds = -1;
   /// Per wall, the candidate particles (ascending ids); slot s of wall k is particle
   /// m_wall_candidates[k][s], and the three per-slot arrays below have the list's length.

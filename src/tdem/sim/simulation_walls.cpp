@@ -25,7 +25,8 @@ void Simulation<D>::prepare_walls() {
   const std::size_t n_walls = walls.size();
   m_wall_acc.resize(n_walls);
   for (std::size_t k = 0; k < n_walls; ++k) m_wall_acc[k].resize(m_wall_candidates[k].size());
-  m_wall_partial.assign(static_cast<std::size_t>(nt) * n_walls, WallPartial{});
+  if (m_wall_partial.size() != static_cast<std::size_t>(nt)) m_wall_partial.resize(nt);
+  for (int t = 0; t < nt; ++t) m_wall_partial[t].assign(n_walls, WallPartial{});
   m_wall_tally.assign(nt, Tally{});
   if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
   if (m_wall_scratch.size() < static_cast<std::size_t>(nt)) m_wall_scratch.resize(nt);
@@ -46,7 +47,7 @@ void Simulation<D>::walls_of_thread(int t, double dt) {
         std::lower_bound(c.begin() + s_begin, c.end(), range[t + 1]) - c.begin());
     Acc* acc = m_wall_acc[k].data();
     std::fill(acc + s_begin, acc + s_end, Acc{});
-    WallPartial& wp = m_wall_partial[t * n_walls + k];
+    WallPartial& wp = m_wall_partial[t][k];
     if (reference)
       wall_slots_reference(k, s_begin, s_end, dt, acc, m_wall_tally[t], wp);
     else
@@ -65,7 +66,7 @@ void Simulation<D>::finish_walls() {
     w.force = Vec<D>{};
     w.contacts = 0;
     for (int t = 0; t < nt; ++t) {
-      const WallPartial& wp = m_wall_partial[t * n_walls + k];
+      const WallPartial& wp = m_wall_partial[t][k];
       w.force += wp.force;
       w.contacts += wp.contacts;
       w.heat += wp.heat;
