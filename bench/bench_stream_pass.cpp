@@ -12,10 +12,12 @@
 //   build/release/bench/bench_stream_pass --benchmark_filter='stream_pass/21952'
 //
 // Counters: ns_per_particle = time / n, GB_per_s = bytes moved per pass / time (reads
-// plus writes, counting each byte once).
+// plus writes, counting each byte once). line_handover: ns to move one cache line from one
+// core to the other (ns_per_handover).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <atomic>
 #include <cstddef>
 #include <vector>
 
@@ -94,6 +96,39 @@ BENCHMARK(stream_pass)
     ->ArgsProduct({{4096, 21952, 100000}, {1, 2}})
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
+
+/// How long does a cache line take to move from one core to another? Two threads hand a
+/// counter back and forth (each waits for the other's increment, then increments it): one
+/// handover moves the counter's line once. Two cores that share a cache take some tens of
+/// ns; cores on separate dies (each with its own L3) take a few hundred, and then every line
+/// one thread writes and the other then touches costs that much (docs/BENCHMARKS.md,
+/// src/tdem/sim/thread_pages.hpp).
+void line_handover(benchmark::State& state) {
+  alignas(64) std::atomic<long> counter{0};
+  constexpr long kHandovers = 100000;  // per iteration
+  if (omp_get_num_procs() < 2) {  // (one core: each handover would wait for a time slice)
+    state.SkipWithError("needs two cores");
+    return;
+  }
+  for (auto _ : state) {
+    counter.store(0);
+#pragma omp parallel num_threads(2)
+    {
+      const long mine = omp_get_thread_num();  // thread 0 moves even counts, thread 1 odd
+      if (omp_get_num_threads() == 2)
+        for (long c = mine; c < kHandovers; c += 2) {
+          while (counter.load(std::memory_order_acquire) != c) {
+          }
+          counter.store(c + 1, std::memory_order_release);
+        }
+    }
+  }
+  const double handovers = static_cast<double>(state.iterations()) * kHandovers;
+  using C = benchmark::Counter;
+  state.counters["ns_per_handover"] = C(handovers, C::kIsRate | C::kInvert, C::kIs1000);
+}
+
+BENCHMARK(line_handover)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

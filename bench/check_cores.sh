@@ -11,7 +11,8 @@
 # for the scalar one, so that a 1 -> 2 thread speed-up of tdem cannot approach 2x there,
 # while a latency-bound code still gains. Then it runs a memory-bound pass shaped like the
 # step's records pass (bench_stream_pass, 21,952 particles, each thread its own half) on 1
-# and 2 threads: the speed-up a particle pass can have on this machine now. On a shared
+# and 2 threads: the speed-up a particle pass can have on this machine now. Last, how long
+# a cache line takes to move from one core to the other (line_handover). On a shared
 # host the answers change over time. See docs/BENCHMARKS.md.
 #
 #   bench/check_cores.sh            # BIN=path/to/bench_contact_kernel to override
@@ -54,4 +55,7 @@ p1, p2 = map(float, sys.argv[1:])
 print(f"records-like pass, 21,952 particles: {p1:.2f} ns per particle on 1 thread, "
       f"{p2:.2f} on 2: {p1 / p2:.2f}x")
 PY
+handover=$("$STREAM" --benchmark_filter='^line_handover' 2>/dev/null |
+  sed -n 's/.*ns_per_handover=\([0-9.]*\)ns.*/\1/p')
+echo "a cache line from one core to the other: ${handover} ns (tens: a shared cache; hundreds: separate dies)"
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(date -u '+%F %H:%M UTC')"
