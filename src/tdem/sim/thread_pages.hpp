@@ -1,13 +1,14 @@
 #pragma once
 // Buffers that one thread writes in the step's hot loops, kept on memory pages of their own.
 //
-// Why: a core's hardware prefetchers fetch the lines next to those it touches (up to the end
-// of their 4 KB page, never beyond). When two threads' buffers lie next to each other, the
+// Why: a core's hardware prefetchers fetch lines ahead of those it touches, up to the end of
+// their 4 KB page but not beyond. When two threads' buffers lie next to each other, the
 // core working at the end of its buffer keeps pulling the first lines of the other thread's
 // buffer out of that core's cache while that thread writes them: false sharing without a
-// shared line. On the benchmark machine (two cores with separate caches, ~230 ns to move a
-// line between them) the thread whose pair kernel buffer followed the other's ran 1.6x
-// slower per list slot while the other thread worked (docs/BENCHMARKS.md).
+// shared line. On the benchmark machine (two cores with separate caches, 230-260 ns to move
+// a line between them) the thread whose pair kernel buffer followed the other's ran 1.6x
+// slower per list slot while the other thread worked; gaps of 64-256 bytes between the
+// buffers did not help, separate pages did (docs/BENCHMARKS.md).
 #include <cstddef>
 #include <new>
 #include <vector>
