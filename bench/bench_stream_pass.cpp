@@ -106,7 +106,7 @@ BENCHMARK(stream_pass)
 void line_handover(benchmark::State& state) {
   alignas(64) std::atomic<long> counter{0};
   constexpr long kHandovers = 100000;  // per iteration
-  if (omp_get_num_procs() < 2) {  // (one core: each handover would wait for a time slice)
+  if (omp_get_num_procs() < 2) {       // (one core: each handover would wait for a time slice)
     state.SkipWithError("needs two cores");
     return;
   }
