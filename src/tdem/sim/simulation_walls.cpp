@@ -25,9 +25,13 @@ void Simulation<D>::prepare_walls() {
   const std::size_t n_walls = walls.size();
   m_wall_acc.resize(n_walls);
   for (std::size_t k = 0; k < n_walls; ++k) m_wall_acc[k].resize(m_wall_candidates[k].size());
+  // (zeroed in place: no per-step copies of the page-sized per-thread elements)
   if (m_wall_partial.size() != static_cast<std::size_t>(nt)) m_wall_partial.resize(nt);
-  for (int t = 0; t < nt; ++t) m_wall_partial[t].assign(n_walls, WallPartial{});
-  m_wall_tally.assign(nt, Tally{});
+  if (m_wall_tally.size() != static_cast<std::size_t>(nt)) m_wall_tally.resize(nt);
+  for (int t = 0; t < nt; ++t) {
+    m_wall_partial[t].assign(n_walls, WallPartial{});
+    m_wall_tally[t] = Tally{};
+  }
   if (m_blocks.size() < static_cast<std::size_t>(nt)) m_blocks.resize(nt);
   if (m_wall_scratch.size() < static_cast<std::size_t>(nt)) m_wall_scratch.resize(nt);
   thread_split(nt);
