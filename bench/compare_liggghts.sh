@@ -64,20 +64,24 @@ run_liggghts() {  # $1 = processes, $2 = round; prints the row, appends to LOOP
   printf '%-24s %10.2f %16s %10s %14s\n' "LIGGGHTS $np proc" "$loop" "$(rate "$loop")" "$ncont" "$tall"
 }
 run_tdem() {  # $1 = threads, $2 = round
-  local nt=$1 d=$WORK/tdem_t${1}_r${2} loop ncont tall steps pin=()
+  local nt=$1 d=$WORK/tdem_t${1}_r${2} loop stage ncont tall steps pin=()
   ((nt == 1)) && pin=("${PIN[@]}")
   OMP_NUM_THREADS=$nt "${pin[@]}" "$TDEM" run bench/dense_fcc_thermal.toml --out "$d" --force > "$d.log" 2>&1 ||
     { echo "tdem failed: $d.log" >&2; exit 1; }
-  read -r loop ncont tall steps < <(python3 - "$d/summary.json" <<'PY'
+  # the loop: the run stage's stepping (loop_clock), as LIGGGHTS' "Loop time" is its run's;
+  # the stage's wall_clock adds its closing outputs (the last snapshot: LIGGGHTS writes none)
+  read -r loop stage ncont tall steps < <(python3 - "$d/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 run = [st for st in s["stages"] if st["kind"] == "run"][0]
-print(run["wall_clock"], s["contacts"]["particle"], s["temperature"]["mean"], s["steps"])
+print(run["loop_clock"], run["wall_clock"], s["contacts"]["particle"], s["temperature"]["mean"],
+      s["steps"])
 PY
 )
   [[ $steps == "$STEPS" ]] || echo "warning: tdem ran $steps steps" >&2
   LOOP[tdem_$nt]+="$loop "
-  printf '%-24s %10.2f %16s %10s %14s\n' "tdem $nt thread(s)" "$loop" "$(rate "$loop")" "$ncont" "$tall"
+  printf '%-24s %10.2f %16s %10s %14s   (stage with its outputs: %.2f s)\n' "tdem $nt thread(s)" \
+    "$loop" "$(rate "$loop")" "$ncont" "$tall" "$stage"
 }
 
 printf '%-24s %10s %16s %10s %14s\n' "run" "loop [s]" "particle-steps/s" "contacts" "mean T [K]"

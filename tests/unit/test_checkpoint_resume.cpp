@@ -64,7 +64,7 @@ std::string checkpoint_payload(const std::string& dir) {
 /// summary.json without its wall-clock fields (the one thing a resumed run may differ in).
 std::string summary_without_clock(const std::string& dir) {
   const std::string text = read_text((fs::path(dir) / "summary.json").string());
-  return std::regex_replace(text, std::regex(R"("wall_clock": [^,\n]*)"), "\"wall_clock\": x");
+  return std::regex_replace(text, std::regex(R"("(wall|loop)_clock": [^,\n]*)"), "\"$1_clock\": x");
 }
 
 /// Every output but run.log (which records wall-clock times and the resume) is the same;

@@ -225,10 +225,15 @@ TEST(RunCommand, StagedRunWritesProbesAndStageSummaries) {
     const auto& st = s["stages"][k];
     EXPECT_EQ(st["name"], names[k]);
     EXPECT_EQ(st["kind"], kinds[k]);
-    for (const char* key : {"start_time", "end_time", "steps", "solver_iterations", "end_reason",
-                            "friction_heat", "damping_heat", "hammer_peak_force", "closure_error",
-                            "reequilibrations", "solid_fraction", "coordination"})
+    for (const char* key :
+         {"start_time", "end_time", "steps", "solver_iterations", "end_reason", "friction_heat",
+          "damping_heat", "hammer_peak_force", "closure_error", "reequilibrations",
+          "solid_fraction", "coordination", "wall_clock", "loop_clock"})
       EXPECT_TRUE(st.contains(key)) << key;
+    // the stepping is part of the stage: it leaves out the opening samples and the closing
+    // outputs (each stage ends with a snapshot)
+    EXPECT_GT(st["loop_clock"].get<double>(), 0.0) << names[k];
+    EXPECT_LT(st["loop_clock"].get<double>(), st["wall_clock"].get<double>()) << names[k];
   }
   EXPECT_EQ(s["stages"][0]["end_reason"], "quiet");
   EXPECT_GT(s["stages"][1]["hammer_peak_force"].get<double>(), 0.0);
@@ -321,9 +326,9 @@ TEST(RunCommand, VtkSnapshotsBesideTheCsvOnesAndForceCleansThemUp) {
   { std::ofstream(fs::path(out) / "notes.txt") << "mine"; }
   std::string text = kTinyStages2D;
   text.replace(text.find("progress_interval = 0"), 21, "progress_interval = 0\nvtk = false");
-  ASSERT_EQ(tdem_run(dir, "run \"" + dir.write("novtk.toml", text) + "\" --out \"" + out +
-                              "\" --force"),
-            0)
+  ASSERT_EQ(
+      tdem_run(dir, "run \"" + dir.write("novtk.toml", text) + "\" --out \"" + out + "\" --force"),
+      0)
       << output(dir);
   EXPECT_FALSE(fs::exists(fs::path(out) / "snapshot_000999.vtu"));
   EXPECT_FALSE(fs::exists(fs::path(out) / "walls_000999.vtu"));

@@ -1,6 +1,7 @@
 // PartQueues (which thread runs which part of the pair kernel): every part is taken exactly
-// once, a thread takes its own parts first and in order, and a thread done with its own
-// takes the last parts left of another queue.
+// once, a thread takes its own parts first and in order, a thread done with its own takes
+// the last parts left of another queue, and the queues remember who took which part (the
+// particle passes follow it).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -59,6 +60,29 @@ TEST(PartQueues, ConcurrentTakersTakeEachPartExactlyOnce) {
     for (auto& th : threads) th.join();
     for (int p = 0; p < kThreads * kParts; ++p) ASSERT_EQ(count[p].load(), 1) << "part " << p;
   }
+}
+
+TEST(PartQueues, RemembersWhoTookEachPartUntilTheNextRound) {
+  PartQueues q;
+  q.reset(2, 3);  // before any round: each part its queue's
+  ASSERT_EQ(q.parts(), 6);
+  for (int p = 0; p < 6; ++p) EXPECT_EQ(q.owner(p), p / 3) << p;
+  // thread 1 takes its own three and then thread 0's last one
+  for (int expected : {3, 4, 5, 2}) EXPECT_EQ(q.take(1), expected);
+  for (int expected : {0, 1, -1}) EXPECT_EQ(q.take(0), expected);
+  const int after_first[] = {0, 0, 1, 1, 1, 1};
+  for (int p = 0; p < 6; ++p) EXPECT_EQ(q.owner(p), after_first[p]) << p;
+  // a reset keeps the owners (the passes before the next round read them); a new shape
+  // starts again from the queues
+  q.reset(2, 3);
+  EXPECT_EQ(q.owner(2), 1);
+  EXPECT_EQ(q.take(0), 0);
+  EXPECT_EQ(q.take(0), 1);
+  EXPECT_EQ(q.take(0), 2);  // thread 0's own again, and now its owner
+  EXPECT_EQ(q.owner(2), 0);
+  q.reset(3, 2);
+  ASSERT_EQ(q.parts(), 6);
+  for (int p = 0; p < 6; ++p) EXPECT_EQ(q.owner(p), p / 2) << p;
 }
 
 }  // namespace

@@ -115,6 +115,7 @@ void RunObserver<D>::stage_begin(const StageConfig& stage, const Simulation<D>& 
     sample_probes(sim, 0.0);
   }
   sample_energy(sim, true);
+  m_loop_wall = elapsed();
 }
 
 template <int D>
@@ -225,6 +226,7 @@ void RunObserver<D>::relax_sample(const StageConfig& stage, const Simulation<D>&
 template <int D>
 void RunObserver<D>::stage_end(const StageConfig& stage, const Simulation<D>& sim,
                                const StageResult& result) {
+  const double loop_clock = elapsed() - m_loop_wall;
   sample_energy(sim, false);
   if (m_probes.size() > 0 &&
       !(m_probes.last_stage() == m_stage_index && m_probes.last_time() == sim.time()))
@@ -236,6 +238,7 @@ void RunObserver<D>::stage_end(const StageConfig& stage, const Simulation<D>& si
   st.coordination = coordination_number(sim);
   st.peak_overlap_ratio = std::max(m_peak_overlap, sim.stats().max_overlap_ratio);
   st.wall_clock = elapsed() - m_stage_wall;
+  st.loop_clock = loop_clock;
   temperature_stats(sim, st);
   m_summary.stages.push_back(st);
   std::string line = fmt::format(
@@ -274,6 +277,7 @@ void RunObserver<D>::abort_stage(const Simulation<D>& sim, const std::string& re
   st.solid_fraction = solid_fraction(sim, m_schedule.measure_box);
   st.coordination = coordination_number(sim);
   st.peak_overlap_ratio = m_peak_overlap;
+  st.loop_clock = elapsed() - m_loop_wall;
   st.wall_clock = elapsed() - m_stage_wall;
   temperature_stats(sim, st);
   m_summary.stages.push_back(st);

@@ -91,11 +91,11 @@ class RunObserver final : public StageObserver<D> {
     if constexpr (std::is_same_v<Archive, ArchiveReader>)
       m_elapsed_offset = elapsed_now - m_progress.elapsed();
     ar(m_log, m_summary.stages, m_summary.snapshots, m_summary.energy_scale, m_probes, m_energy,
-       m_vtk, m_stage_index, m_stage_start, m_stage_wall, m_ledger_at_begin, m_stage_steps,
-       m_peak_overlap, m_energy_every, m_next_energy, m_probe_every, m_next_probe, m_relax_samples,
-       m_relax_grid, m_next_relax_snapshot, m_last_relax, m_last_relax_duration, m_next_snapshot,
-       m_energy_step, m_snapshot_step, m_energy_time, m_snapshot_time, m_peak_temperature,
-       m_peak_time);
+       m_vtk, m_stage_index, m_stage_start, m_stage_wall, m_loop_wall, m_ledger_at_begin,
+       m_stage_steps, m_peak_overlap, m_energy_every, m_next_energy, m_probe_every, m_next_probe,
+       m_relax_samples, m_relax_grid, m_next_relax_snapshot, m_last_relax, m_last_relax_duration,
+       m_next_snapshot, m_energy_step, m_snapshot_step, m_energy_time, m_snapshot_time,
+       m_peak_temperature, m_peak_time);
   }
 
   /// Records the stage that an exception cut short (end_reason = reason).
@@ -143,6 +143,7 @@ class RunObserver final : public StageObserver<D> {
   const StageConfig* m_stage = nullptr;
   int m_stage_index = -1;
   double m_stage_start = 0.0, m_stage_wall = 0.0;
+  double m_loop_wall = 0.0;  // elapsed() when the stage's stepping began (its samples taken) [s]
   EnergyLedger m_ledger_at_begin;
   long m_stage_steps = 0;
   double m_peak_overlap = 0.0;

@@ -16,7 +16,6 @@ double ledger_magnitude(const EnergyLedger& e) {
   return s;
 }
 
-
 namespace {
 
 nlohmann::ordered_json number(double x) {
@@ -44,7 +43,8 @@ nlohmann::ordered_json stage_json(const StageSummary& st) {
           {"dissipated", number(st.dissipated)},
           {"mean_temperature", number(st.mean_temperature)},
           {"max_temperature", number(st.max_temperature)},
-          {"wall_clock", number(st.wall_clock)}};
+          {"wall_clock", number(st.wall_clock)},
+          {"loop_clock", number(st.loop_clock)}};
 }
 
 nlohmann::ordered_json probe_json(const ProbeSummary& p) {
@@ -138,8 +138,7 @@ std::string summary_json(const RunSummary& s) {
   j["probes"] = probes;
   nlohmann::ordered_json snaps = nlohmann::ordered_json::array();
   for (const auto& r : s.snapshots)
-    snaps.push_back(
-        {{"file", r.file}, {"step", r.step}, {"time", number(r.time)}, {"vtu", r.vtu}});
+    snaps.push_back({{"file", r.file}, {"step", r.step}, {"time", number(r.time)}, {"vtu", r.vtu}});
   j["snapshots"] = snaps;
   j["wall_clock"] = number(s.wall_clock);
   return j.dump(2) + "\n";

@@ -17,7 +17,7 @@ struct WallSummary {
 };
 
 struct SnapshotRecord {
-  std::string file;   ///< the CSV snapshot
+  std::string file;  ///< the CSV snapshot
   long step = 0;
   double time = 0.0;  ///< [s]
   std::string vtu;    ///< the VTK snapshot of the same moment (empty: none)
@@ -34,14 +34,17 @@ struct StageSummary {
   double coordination = 0.0;        ///< 2 particle contacts / free particles at the end [-]
   double peak_overlap_ratio = 0.0;  ///< largest max delta / R_min over the stage's steps [-]
   double wall_clock = 0.0;          ///< [s]
-  double elastic = 0.0;             ///< stored elastic energy at the end [J]
-  double dissipated = 0.0;          ///< ledger "dissipated" at the end (damping, caught hammer) [J]
-  double mean_temperature = 0.0;    ///< heat-capacity-weighted mean temperature at the end [K]
-  double max_temperature = 0.0;     ///< largest particle temperature at the end [K]
+  /// the stepping alone [s]: wall_clock less the stage's opening samples and its closing
+  /// outputs (last snapshot, statistics); what LIGGGHTS reports as "Loop time" of a run
+  double loop_clock = 0.0;
+  double elastic = 0.0;           ///< stored elastic energy at the end [J]
+  double dissipated = 0.0;        ///< ledger "dissipated" at the end (damping, caught hammer) [J]
+  double mean_temperature = 0.0;  ///< heat-capacity-weighted mean temperature at the end [K]
+  double max_temperature = 0.0;   ///< largest particle temperature at the end [K]
   template <class Archive>
   void persist(Archive& ar) {
-    ar(result, solid_fraction, coordination, peak_overlap_ratio, wall_clock, elastic, dissipated,
-       mean_temperature, max_temperature);
+    ar(result, solid_fraction, coordination, peak_overlap_ratio, wall_clock, loop_clock, elastic,
+       dissipated, mean_temperature, max_temperature);
   }
 };
 
@@ -71,13 +74,13 @@ struct TemperatureSummary {
 /// (tdem::effective_conductivity), and the diffusivity it implies.
 struct ConductivitySummary {
   bool measured = false;
-  std::string note;           ///< why not measured, when not
-  int axis = 1;               ///< 0 x, 1 y, 2 z
-  double conductivity = 0.0;  ///< k_e: 3D [W/(m K)], 2D per unit depth [W/K]
+  std::string note;                    ///< why not measured, when not
+  int axis = 1;                        ///< 0 x, 1 y, 2 z
+  double conductivity = 0.0;           ///< k_e: 3D [W/(m K)], 2D per unit depth [W/K]
   double heat_capacity_density = 0.0;  ///< sum m c / volume (2D: area) of the measuring box
-  double diffusivity = 0.0;   ///< D_e = k_e / (heat capacity density) [m^2/s]
-  double length = 0.0;        ///< between the two slabs [m]
-  double cross_section = 0.0; ///< 3D [m^2], 2D [m]
+  double diffusivity = 0.0;            ///< D_e = k_e / (heat capacity density) [m^2/s]
+  double length = 0.0;                 ///< between the two slabs [m]
+  double cross_section = 0.0;          ///< 3D [m^2], 2D [m]
 };
 
 struct RunSummary {

@@ -5,21 +5,30 @@
 // and the same rows as in the step before, so that their list slots, history and
 // accumulators stay in its core's caches. A thread whose own parts are done takes the
 // last part left in another thread's queue, so that a core slowed by other work runs
-// fewer parts. Each part has its own accumulators, reduced in part order: the results do
-// not depend on who ran what.
+// fewer parts. The queues remember who ran each part (owner): the particle passes give
+// each thread the rows of the parts it ran, so that they too follow the cores' speeds.
+// Each part has its own accumulators, reduced in part order: the results do not depend on
+// who ran what.
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace tdem {
 
 class PartQueues {
  public:
-  /// nq queues of k parts each (queue q: parts [q k, (q + 1) k)), all parts untaken.
+  /// nq queues of k parts each (queue q: parts [q k, (q + 1) k)), all parts untaken. The
+  /// owners stay those of the last round; with a new shape, each part's queue.
   void reset(int nq, int k) {
     if (nq != m_nq) {
       m_queues = std::make_unique<Queue[]>(nq);
       m_nq = nq;
+    }
+    if (k != m_k || m_owner.size() != static_cast<std::size_t>(nq) * k) {
+      m_owner.resize(static_cast<std::size_t>(nq) * k);
+      for (std::size_t part = 0; part < m_owner.size(); ++part)
+        m_owner[part] = static_cast<int>(part) / k;
     }
     m_k = k;
     for (int q = 0; q < nq; ++q) m_queues[q].ends.store(pack(0, k), std::memory_order_relaxed);
@@ -29,15 +38,19 @@ class PartQueues {
   int take(int t) {
     if (t < m_nq) {
       const int own = pop(t, true);
-      if (own >= 0) return own;
+      if (own >= 0) return m_owner[own] = t, own;
     }
     for (int d = 1; d <= m_nq; ++d) {
       const int q = (t + d) % m_nq;
       const int stolen = pop(q, false);
-      if (stolen >= 0) return stolen;
+      if (stolen >= 0) return m_owner[stolen] = t, stolen;
     }
     return -1;
   }
+  /// All parts (nq k).
+  int parts() const { return static_cast<int>(m_owner.size()); }
+  /// The thread that took part `part` in the last round (before any: its queue's).
+  int owner(int part) const { return m_owner[part]; }
 
  private:
   // a queue's untaken parts are [front, back): both in one word, so that the owner (front)
@@ -61,6 +74,7 @@ class PartQueues {
     std::atomic<std::uint32_t> ends{0};
   };
   std::unique_ptr<Queue[]> m_queues;
+  std::vector<int> m_owner;  // per part (each written by its taker, read after the round)
   int m_nq = 0;
   int m_k = 0;
 };

@@ -440,39 +440,49 @@ bool Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double t
   const double* __restrict heat_capacity = p.heat_capacity.data();
   const double* __restrict mass = p.mass.data();
   const double* __restrict inertia = p.inertia.data();
-  const std::uint32_t* range = thread_split(nt);
-#pragma omp parallel num_threads(nt) if (nt > 1) reduction(+ : to_thermostats)
+  thread_split(nt);  // (for for_thread_rows)
+  // the heat to thermostats per slice, summed in slice order after (the same for any
+  // assignment of the slices to the threads)
+  m_slice_heat.assign(std::max(np, nt), 0.0);
+  double* slice_heat = m_slice_heat.data();
+#pragma omp parallel num_threads(nt) if (nt > 1)
   {
     const int thread = nt > 1 ? omp_get_thread_num() : 0;
-    for (std::uint32_t i = range[thread]; i < range[thread + 1]; ++i) {
-      // the parts' pair sums, in part order: the part of row i and the earlier ones that
-      // reach i (acc_hi is non-decreasing); then the walls'. Zeroes what it read, for the next
-      // evaluation (every part's entry for i is read here, once).
-      int last = static_cast<int>(std::upper_bound(split + 1, split + np, i) - (split + 1));
-      int first = last;
-      while (first > 0 && acc_hi[first - 1] > i) --first;
-      Acc s{};
-      for (int t = first; t <= last; ++t) {
-        Acc& a = m_acc[t][i - acc_lo[t]];
-        s.add(a);
-        a = Acc{};
+    // each thread the rows of the parts that it ran in the pair kernel (for_thread_rows)
+    for_thread_rows(thread, nt, [&](std::uint32_t lo, std::uint32_t hi, int slice) {
+      double heat = 0.0;
+      for (std::uint32_t i = lo; i < hi; ++i) {
+        // the parts' pair sums, in part order: the part of row i and the earlier ones that
+        // reach i (acc_hi is non-decreasing); then the walls'. Zeroes what it read, for the next
+        // evaluation (every part's entry for i is read here, once).
+        int last = static_cast<int>(std::upper_bound(split + 1, split + np, i) - (split + 1));
+        int first = last;
+        while (first > 0 && acc_hi[first - 1] > i) --first;
+        Acc s{};
+        for (int t = first; t <= last; ++t) {
+          Acc& a = m_acc[t][i - acc_lo[t]];
+          s.add(a);
+          a = Acc{};
+        }
+        for (std::uint32_t e = entry_offsets[i]; e < entry_offsets[i + 1]; ++e)
+          s.add(m_wall_acc[entry_wall[e]][entry_slot[e]]);
+        const Vec<D> fi = mass[i] * g + s.f;
+        f[i] = fi;
+        torque[i] = s.torque;
+        heat_rate[i] = s.heat_rate;
+        heat_pending[i] += s.heat_pending;
+        if (kick_dt > 0.0 && !(flags[i] & kFixedMotion)) {  // the step's second half-kick
+          v[i] += (kick_dt / mass[i]) * fi;
+          w[i] += (kick_dt / inertia[i]) * s.torque;
+        }
+        if (h > 0.0)  // the thermal step, as update_temperatures makes it with one sub-step
+          take_heat(flags[i], s.heat_rate * h + std::exchange(heat_pending[i], 0.0),
+                    heat_capacity[i], temperature[i], heat);
       }
-      for (std::uint32_t e = entry_offsets[i]; e < entry_offsets[i + 1]; ++e)
-        s.add(m_wall_acc[entry_wall[e]][entry_slot[e]]);
-      const Vec<D> fi = mass[i] * g + s.f;
-      f[i] = fi;
-      torque[i] = s.torque;
-      heat_rate[i] = s.heat_rate;
-      heat_pending[i] += s.heat_pending;
-      if (kick_dt > 0.0 && !(flags[i] & kFixedMotion)) {  // the step's second half-kick
-        v[i] += (kick_dt / mass[i]) * fi;
-        w[i] += (kick_dt / inertia[i]) * s.torque;
-      }
-      if (h > 0.0)  // the thermal step, as update_temperatures makes it with one sub-step
-        take_heat(flags[i], s.heat_rate * h + std::exchange(heat_pending[i], 0.0), heat_capacity[i],
-                  temperature[i], to_thermostats);
-    }
+      slice_heat[slice] = heat;
+    });
   }
+  for (const double heat : m_slice_heat) to_thermostats += heat;
   m_acc_zero = true;
   m_heat_thermostats += to_thermostats;
   return h > 0.0;

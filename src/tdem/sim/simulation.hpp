@@ -147,9 +147,27 @@ class Simulation {
   /// the same pass.
   void pack_records(double dt);
   /// The particles of each of nt threads (nt + 1 bounds, equal counts): thread t's share of
-  /// every particle pass (records, reduction, temperatures), of the walls' candidate slots,
-  /// and the rows of its own parts of the pair kernel.
+  /// the temperature pass, of the walls' candidate slots, and the rows of its own parts of
+  /// the pair kernel.
   const std::uint32_t* thread_split(int nt);
+  /// Thread t's rows (of nt) in the records pass and the reduction: rows(lo, hi, slice)
+  /// for each slice of particles [lo, hi) it has. The slices are the pair kernel's parts
+  /// that it ran last (their accumulators and records are in its core's caches, and a
+  /// core slowed by other work ran fewer); while those do not cover the particles (no
+  /// kernel yet at this thread count and size), its range of thread_split, slice t.
+  /// Slices are numbered below max(nt, parts) and each particle is in exactly one. Inside a
+  /// parallel region, after thread_split(nt) outside it.
+  template <class Rows>
+  void for_thread_rows(int t, int nt, Rows&& rows) {
+    const int np = m_part_queues.parts();
+    if (nt > 1 && np == kPartsPerThread * nt && m_row_split.size() == np + 1u &&
+        m_row_split[np] == particles.size()) {
+      for (int part = 0; part < np; ++part)
+        if (m_part_queues.owner(part) == t) rows(m_row_split[part], m_row_split[part + 1], part);
+    } else {
+      rows(m_thread_split[t], m_thread_split[t + 1], t);
+    }
+  }
   /// No rolling resistance: the vectorised contact law over chunks of list slots, reading and
   /// writing the history columns in place (kPerPair: several materials, constants per pair;
   /// kAnyFixed: some particles are held; single_material: the one material otherwise).
@@ -309,10 +327,11 @@ class Simulation {
     std::uint32_t particle[kPairChunk];
     std::uint32_t slot[kPairChunk];
   };
-  PerThread<WallScratch> m_wall_scratch;              // per thread
-  std::vector<PairChunkParams> m_pair_table;          // per material pair (a * n + b)
-  std::vector<std::uint32_t> m_row_split;             // rows of part t: [split[t], split[t+1])
-  std::vector<std::uint32_t> m_thread_split;          // particles of thread t (thread_split)
+  PerThread<WallScratch> m_wall_scratch;      // per thread
+  std::vector<PairChunkParams> m_pair_table;  // per material pair (a * n + b)
+  std::vector<std::uint32_t> m_row_split;     // rows of part t: [split[t], split[t+1])
+  std::vector<std::uint32_t> m_thread_split;  // particles of thread t (thread_split)
+  std::vector<double> m_slice_heat;           // per slice of the reduction: heat to thermostats [J]
   PerThread<PageVector<WallPartial>> m_wall_partial;  // per thread, per wall
   long m_split_builds = -1;
   /// Per wall, the candidate particles (ascending ids); slot s of wall k is particle

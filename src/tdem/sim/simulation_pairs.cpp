@@ -13,7 +13,8 @@
 // whole accumulator rows transposed out of the block's columns). With several threads each
 // thread's particles (thread_split) are split into Simulation::kPartsPerThread parts; in the
 // one parallel region each thread first runs its own wall slots (walls_of_thread), then its
-// own parts, then takes the last ones left of another's (PartQueues). Rolling resistance
+// own parts, then takes the last ones left of another's (PartQueues); the records pass and
+// the reduction follow who ran which part (for_thread_rows). Rolling resistance
 // (or SimParams::reference_pair_kernel) takes the fused scalar loop over evaluate_contact
 // (pair_kernel_reference), the reference the vectorised paths are tested against
 // (tests/unit/test_pair_kernel.cpp, tests/unit/test_threading.cpp,
@@ -368,37 +369,40 @@ void Simulation<D>::pack_records(double dt) {
   int mat_lo = std::numeric_limits<int>::max(), mat_hi = std::numeric_limits<int>::lowest();
   const int nt = thread_count();
   const bool check_list = !moved;
-  const std::uint32_t* range = thread_split(nt);  // (the reduction's, the walls')
+  thread_split(nt);  // (for for_thread_rows)
+  // each thread the rows that it reduced in the last evaluation (for_thread_rows)
   // clang-format off
 #pragma omp parallel num_threads(nt) if (nt > 1) reduction(|| : any_fixed, moved) \
     reduction(min : mat_lo) reduction(max : mat_hi)
   // clang-format on
   {
     const int thread = nt > 1 ? omp_get_thread_num() : 0;
-    for (std::uint32_t i = range[thread]; i < range[thread + 1]; ++i) {
-      const bool fixed = flags[i] & kFixedMotion;
-      Vec<D> xi = x[i], vi = v[i];
-      Spin<D> wi = w[i];
-      if (dt > 0.0 && !fixed) {  // first half-kick and drift
-        vi += (0.5 * dt / mass[i]) * f[i];
-        wi += (0.5 * dt / inertia[i]) * torque[i];
-        xi += dt * vi;
-        v[i] = vi;
-        w[i] = wi;
-        x[i] = xi;
+    for_thread_rows(thread, nt, [&](std::uint32_t lo, std::uint32_t hi, int) {
+      for (std::uint32_t i = lo; i < hi; ++i) {
+        const bool fixed = flags[i] & kFixedMotion;
+        Vec<D> xi = x[i], vi = v[i];
+        Spin<D> wi = w[i];
+        if (dt > 0.0 && !fixed) {  // first half-kick and drift
+          vi += (0.5 * dt / mass[i]) * f[i];
+          wi += (0.5 * dt / inertia[i]) * torque[i];
+          xi += dt * vi;
+          v[i] = vi;
+          w[i] = wi;
+          x[i] = xi;
+        }
+        Hot& h = hot[i];
+        h.x = xi;
+        h.r = radius[i];
+        h.v = vi;
+        h.temperature = temperature[i];
+        h.w = wi;
+        h.mass = mass[i];
+        any_fixed = any_fixed || fixed;
+        mat_lo = std::min(mat_lo, material[i]);
+        mat_hi = std::max(mat_hi, material[i]);
+        moved = moved || (check_list && m_list.moved_too_far(i, xi, h.r));
       }
-      Hot& h = hot[i];
-      h.x = xi;
-      h.r = radius[i];
-      h.v = vi;
-      h.temperature = temperature[i];
-      h.w = wi;
-      h.mass = mass[i];
-      any_fixed = any_fixed || fixed;
-      mat_lo = std::min(mat_lo, material[i]);
-      mat_hi = std::max(mat_hi, material[i]);
-      moved = moved || (check_list && m_list.moved_too_far(i, xi, h.r));
-    }
+    });
   }
   m_list_outdated = moved;
   m_any_fixed_motion = any_fixed;
