@@ -440,7 +440,8 @@ bool Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double t
   const double* __restrict heat_capacity = p.heat_capacity.data();
   const double* __restrict mass = p.mass.data();
   const double* __restrict inertia = p.inertia.data();
-  thread_split(nt);  // (for for_thread_rows)
+  thread_split(nt);
+  const bool by_parts = passes_by_parts(nt);  // (always, after a pair kernel)
   // the heat to thermostats per slice, summed in slice order after (the same for any
   // assignment of the slices to the threads)
   m_slice_heat.assign(std::max(np, nt), 0.0);
@@ -448,10 +449,10 @@ bool Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double t
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     const int thread = nt > 1 ? omp_get_thread_num() : 0;
-    // each thread the rows of the parts that it ran in the pair kernel (for_thread_rows)
-    for_thread_rows(thread, nt, [&](std::uint32_t lo, std::uint32_t hi, int slice) {
+    // each thread the rows of the parts that it ran in the pair kernel
+    for (RowSlice sl; next_thread_rows(thread, by_parts, sl);) {
       double heat = 0.0;
-      for (std::uint32_t i = lo; i < hi; ++i) {
+      for (std::uint32_t i = sl.lo; i < sl.hi; ++i) {
         // the parts' pair sums, in part order: the part of row i and the earlier ones that
         // reach i (acc_hi is non-decreasing); then the walls'. Zeroes what it read, for the next
         // evaluation (every part's entry for i is read here, once).
@@ -479,8 +480,8 @@ bool Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double t
           take_heat(flags[i], s.heat_rate * h + std::exchange(heat_pending[i], 0.0),
                     heat_capacity[i], temperature[i], heat);
       }
-      slice_heat[slice] = heat;
-    });
+      slice_heat[sl.slice] = heat;
+    }
   }
   for (const double heat : m_slice_heat) to_thermostats += heat;
   m_acc_zero = true;

@@ -150,23 +150,37 @@ class Simulation {
   /// the temperature pass, of the walls' candidate slots, and the rows of its own parts of
   /// the pair kernel.
   const std::uint32_t* thread_split(int nt);
-  /// Thread t's rows (of nt) in the records pass and the reduction: rows(lo, hi, slice)
-  /// for each slice of particles [lo, hi) it has. The slices are the pair kernel's parts
-  /// that it ran last (their accumulators and records are in its core's caches, and a
-  /// core slowed by other work ran fewer); while those do not cover the particles (no
-  /// kernel yet at this thread count and size), its range of thread_split, slice t.
-  /// Slices are numbered below max(nt, parts) and each particle is in exactly one. Inside a
-  /// parallel region, after thread_split(nt) outside it.
-  template <class Rows>
-  void for_thread_rows(int t, int nt, Rows&& rows) {
+  /// One slice of a thread's rows in the records pass and the reduction: particles
+  /// [lo, hi), slice number `slice` (below max(threads, parts); each particle in one).
+  struct RowSlice {
+    std::uint32_t lo = 0, hi = 0;
+    int slice = -1;  // -1: before the first
+  };
+  /// Whether the particle passes on nt threads follow the pair kernel's parts: each thread
+  /// the parts that it ran last (their accumulators and records are in its core's caches,
+  /// and a core slowed by other work ran fewer). Not while the parts do not cover the
+  /// particles (no kernel yet at this thread count and size): then each thread its range
+  /// of thread_split. Before the parallel region, after thread_split(nt).
+  bool passes_by_parts(int nt) const {
     const int np = m_part_queues.parts();
-    if (nt > 1 && np == kPartsPerThread * nt && m_row_split.size() == np + 1u &&
-        m_row_split[np] == particles.size()) {
-      for (int part = 0; part < np; ++part)
-        if (m_part_queues.owner(part) == t) rows(m_row_split[part], m_row_split[part + 1], part);
-    } else {
-      rows(m_thread_split[t], m_thread_split[t + 1], t);
+    return nt > 1 && np == kPartsPerThread * nt && m_row_split.size() == np + 1u &&
+           m_row_split[np] == particles.size();
+  }
+  /// Thread t's next slice after s (from RowSlice{}); false when it has no more. The loop
+  /// over a slice's rows stays in the caller, with its restrict pointers (a lambda's
+  /// captures would make GCC reload them after every store).
+  bool next_thread_rows(int t, bool by_parts, RowSlice& s) const {
+    if (!by_parts) {
+      if (s.slice >= 0) return false;
+      s = {m_thread_split[t], m_thread_split[t + 1], t};
+      return true;
     }
+    for (int part = s.slice + 1; part < m_part_queues.parts(); ++part)
+      if (m_part_queues.owner(part) == t) {
+        s = {m_row_split[part], m_row_split[part + 1], part};
+        return true;
+      }
+    return false;
   }
   /// No rolling resistance: the vectorised contact law over chunks of list slots, reading and
   /// writing the history columns in place (kPerPair: several materials, constants per pair;

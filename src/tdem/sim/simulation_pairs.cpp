@@ -14,7 +14,7 @@
 // thread's particles (thread_split) are split into Simulation::kPartsPerThread parts; in the
 // one parallel region each thread first runs its own wall slots (walls_of_thread), then its
 // own parts, then takes the last ones left of another's (PartQueues); the records pass and
-// the reduction follow who ran which part (for_thread_rows). Rolling resistance
+// the reduction follow who ran which part (next_thread_rows). Rolling resistance
 // (or SimParams::reference_pair_kernel) takes the fused scalar loop over evaluate_contact
 // (pair_kernel_reference), the reference the vectorised paths are tested against
 // (tests/unit/test_pair_kernel.cpp, tests/unit/test_threading.cpp,
@@ -369,16 +369,17 @@ void Simulation<D>::pack_records(double dt) {
   int mat_lo = std::numeric_limits<int>::max(), mat_hi = std::numeric_limits<int>::lowest();
   const int nt = thread_count();
   const bool check_list = !moved;
-  thread_split(nt);  // (for for_thread_rows)
-  // each thread the rows that it reduced in the last evaluation (for_thread_rows)
+  thread_split(nt);
+  // each thread the rows that it reduced in the last evaluation
+  const bool by_parts = passes_by_parts(nt);
   // clang-format off
 #pragma omp parallel num_threads(nt) if (nt > 1) reduction(|| : any_fixed, moved) \
     reduction(min : mat_lo) reduction(max : mat_hi)
   // clang-format on
   {
     const int thread = nt > 1 ? omp_get_thread_num() : 0;
-    for_thread_rows(thread, nt, [&](std::uint32_t lo, std::uint32_t hi, int) {
-      for (std::uint32_t i = lo; i < hi; ++i) {
+    for (RowSlice sl; next_thread_rows(thread, by_parts, sl);)
+      for (std::uint32_t i = sl.lo; i < sl.hi; ++i) {
         const bool fixed = flags[i] & kFixedMotion;
         Vec<D> xi = x[i], vi = v[i];
         Spin<D> wi = w[i];
@@ -402,7 +403,6 @@ void Simulation<D>::pack_records(double dt) {
         mat_hi = std::max(mat_hi, material[i]);
         moved = moved || (check_list && m_list.moved_too_far(i, xi, h.r));
       }
-    });
   }
   m_list_outdated = moved;
   m_any_fixed_motion = any_fixed;
