@@ -322,7 +322,7 @@ bool Simulation<D>::compute_forces(double dt_history, bool kick, double thermal_
   // others' last ones (PartQueues: a core slowed by other work runs fewer), each with its
   // own accumulators, which the reduction adds in part order (results fixed by the thread
   // count)
-  const int np = nt == 1 ? 1 : kPartsPerThread * nt;
+  const int np = kernel_parts(nt);
   m_threads = nt;
   m_stats = ContactStats{};
   m_elastic = 0.0;

@@ -163,7 +163,7 @@ class Simulation {
   /// of thread_split. Before the parallel region, after thread_split(nt).
   bool passes_by_parts(int nt) const {
     const int np = m_part_queues.parts();
-    return nt > 1 && np == kPartsPerThread * nt && m_row_split.size() == np + 1u &&
+    return nt > 1 && np == kernel_parts(nt) && m_row_split.size() == np + 1u &&
            m_row_split[np] == particles.size();
   }
   /// Thread t's next slice after s (from RowSlice{}); false when it has no more. The loop
@@ -320,6 +320,8 @@ class Simulation {
   /// parts of the pair kernel per thread (several threads): each thread runs its own, then
   /// takes the last ones left of another's (PartQueues)
   static constexpr int kPartsPerThread = 4;
+  /// The pair kernel's parts on nt threads (one thread: one part, all rows).
+  static int kernel_parts(int nt) { return nt == 1 ? 1 : kPartsPerThread * nt; }
   PartQueues m_part_queues;  // which thread runs which part of the pair kernel
   int m_threads = 1;         // threads of the current evaluation
   /// per part, per particle of [m_acc_lo, m_acc_hi) (index i - lo)
