@@ -26,5 +26,9 @@ target_link_libraries(bench_pair_loop PRIVATE tdem_lib benchmark::benchmark)
 add_executable(bench_stream_pass bench_stream_pass.cpp)
 target_link_libraries(bench_stream_pass PRIVATE benchmark::benchmark OpenMP::OpenMP_CXX)
 
+# micro benchmark: the snapshot writers (CSV, VTU), ns per particle and MB/s of text
+add_executable(bench_snapshot_io bench_snapshot_io.cpp)
+target_link_libraries(bench_snapshot_io PRIVATE tdem_lib benchmark::benchmark)
+
 set_target_properties(bench_relax_2d bench_contact_kernel bench_compact_2d bench_scaling_3d
-  bench_pair_loop bench_stream_pass PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  bench_pair_loop bench_stream_pass bench_snapshot_io PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

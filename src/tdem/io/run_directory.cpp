@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "tdem/core/error.hpp"
@@ -84,39 +85,57 @@ RunDirectory RunDirectory::open_existing(const std::string& dir) {
   return RunDirectory(fs::path(dir));
 }
 
-void write_file_atomically(const fs::path& target, std::string_view content, bool durable) {
+AtomicFileWriter::AtomicFileWriter(fs::path target, bool durable)
+    : m_target(std::move(target)), m_durable(durable) {
   std::string tmp_name = ".";
-  tmp_name += target.filename().string();
+  tmp_name += m_target.filename().string();
   tmp_name += ".tmp";
-  const fs::path tmp = target.parent_path() / tmp_name;
-  auto fail = [&](const std::string& what, int err) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw OutputError(fmt::format("cannot write {}: {} ({}); the earlier {} is kept",
-                                  target.string(), what, std::strerror(err),
-                                  target.filename().string()));
-  };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) fail("cannot create " + tmp.filename().string(), errno);
+  m_tmp = m_target.parent_path() / tmp_name;
+  m_fd = ::open(m_tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (m_fd < 0) fail("cannot create " + m_tmp.filename().string(), errno);
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (m_fd < 0) return;  // committed, or failed (and cleaned up)
+  ::close(m_fd);
+  std::error_code ignored;
+  fs::remove(m_tmp, ignored);
+}
+
+void AtomicFileWriter::fail(const std::string& what, int err) {
+  if (m_fd >= 0) ::close(m_fd);
+  m_fd = -1;
+  std::error_code ignored;
+  fs::remove(m_tmp, ignored);
+  throw OutputError(fmt::format("cannot write {}: {} ({}); the earlier {} is kept",
+                                m_target.string(), what, std::strerror(err),
+                                m_target.filename().string()));
+}
+
+void AtomicFileWriter::write(std::string_view piece) {
+  if (m_fd < 0) throw std::logic_error("AtomicFileWriter::write: the file is closed");
   std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+  while (done < piece.size()) {
+    const ssize_t n = ::write(m_fd, piece.data() + done, piece.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : ENOSPC;
-      ::close(fd);
-      fail("writing failed", err);
-    }
+    if (n <= 0) fail("writing failed", n < 0 ? errno : ENOSPC);
     done += static_cast<std::size_t>(n);
   }
+}
+
+void AtomicFileWriter::commit() {
+  if (m_fd < 0) throw std::logic_error("AtomicFileWriter::commit: the file is closed");
   // durable: the data reaches the disk before the rename makes it the file of record
-  if (durable && ::fsync(fd) != 0) {
-    const int err = errno;
-    ::close(fd);
-    fail("flushing to disk failed", err);
-  }
-  if (::close(fd) != 0) fail("closing failed", errno);
-  if (::rename(tmp.c_str(), target.c_str()) != 0) fail("renaming the temporary file failed", errno);
+  if (m_durable && ::fsync(m_fd) != 0) fail("flushing to disk failed", errno);
+  if (::close(std::exchange(m_fd, -1)) != 0) fail("closing failed", errno);
+  if (::rename(m_tmp.c_str(), m_target.c_str()) != 0)
+    fail("renaming the temporary file failed", errno);
+}
+
+void write_file_atomically(const fs::path& target, std::string_view content, bool durable) {
+  AtomicFileWriter file(target, durable);
+  file.write(content);
+  file.commit();
 }
 
 }  // namespace tdem::io

@@ -34,6 +34,27 @@ class RunDirectory {
   std::filesystem::path m_path;
 };
 
+/// A file written in pieces, atomically: the pieces go to the temporary file beside target
+/// (.name.tmp); commit() renames it to target (durable: after an fsync, for checkpoints).
+/// Destroyed without commit() (an exception on the way), it removes the temporary file and
+/// target is left as it was. Throws OutputError naming the file and the system's reason.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(std::filesystem::path target, bool durable = false);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  void write(std::string_view piece);
+  void commit();
+
+ private:
+  [[noreturn]] void fail(const std::string& what, int err);
+  std::filesystem::path m_target, m_tmp;
+  bool m_durable;
+  int m_fd = -1;
+};
+
 /// Writes target atomically through a temporary file beside it (durable: fsync before the
 /// rename, for checkpoints). Throws OutputError (naming the file and the system's reason)
 /// when it cannot; the earlier file of that name is then left as it was.

@@ -1,5 +1,6 @@
 #include "tdem/io/vtk_writer.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include <variant>
 
 #include "tdem/io/run_directory.hpp"
+#include "tdem/io/text_blocks.hpp"
 
 namespace tdem::io {
 
@@ -123,11 +125,15 @@ const char* byte_order() {
   return std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
 }
 
+/// Writes a grid as one .vtu file, piece by piece into a sink: the XML as it is built, each
+/// ASCII array formatted in blocks of tuples (on `threads` threads), and with raw_binary
+/// the appended data straight from the grid's arrays after the XML that gives their offsets.
 class Serializer {
  public:
-  explicit Serializer(VtkEncoding e) : m_binary(e == VtkEncoding::raw_binary) {}
+  Serializer(VtkEncoding e, int threads, const TextSink& sink)
+      : m_binary(e == VtkEncoding::raw_binary), m_threads(threads), m_sink(sink) {}
 
-  std::string run(const Grid& g) {
+  void run(const Grid& g) {
     auto it = std::back_inserter(m_xml);
     fmt::format_to(it, "<?xml version=\"1.0\"?>\n");
     fmt::format_to(it,
@@ -159,14 +165,27 @@ class Serializer {
     m_xml += "</Cells>\n</Piece>\n</UnstructuredGrid>\n";
     if (m_binary) {
       m_xml += "<AppendedData encoding=\"raw\">\n_";
-      m_xml += m_appended;
+      flush();
+      for (const std::string_view block : m_appended) {
+        const std::uint64_t bytes = block.size();
+        char header[sizeof bytes];
+        std::memcpy(header, &bytes, sizeof bytes);
+        m_sink(std::string_view(header, sizeof bytes));
+        if (bytes > 0) m_sink(block);
+      }
       m_xml += "\n</AppendedData>\n";
     }
     m_xml += "</VTKFile>\n";
-    return std::move(m_xml);
+    flush();
   }
 
  private:
+  void flush() {
+    if (m_xml.empty()) return;
+    m_sink(m_xml);
+    m_xml.clear();
+  }
+
   void array(const DataArray& a, bool field) {
     std::visit([&](const auto& v) { array(a.name, a.components, v, field); }, a.values);
   }
@@ -177,39 +196,47 @@ class Serializer {
     fmt::format_to(it, "<DataArray type=\"{}\" Name=\"{}\"", type_name<T>(), xml_attribute(name));
     if (components != 1) fmt::format_to(it, " NumberOfComponents=\"{}\"", components);
     if (field) fmt::format_to(it, " NumberOfTuples=\"{}\"", v.size() / components);
-    if (m_binary) {
-      fmt::format_to(it, " format=\"appended\" offset=\"{}\"/>\n", m_appended.size());
-      append_block(v);
+    if (m_binary) {  // (the data follows the XML, in the order of the arrays)
+      fmt::format_to(it, " format=\"appended\" offset=\"{}\"/>\n", m_appended_bytes);
+      m_appended.emplace_back(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+      m_appended_bytes += sizeof(std::uint64_t) + v.size() * sizeof(T);
       return;
     }
     m_xml += " format=\"ascii\">\n";
-    for (std::size_t k = 0; k < v.size(); ++k) {
-      if constexpr (std::is_same_v<T, std::uint8_t>)
-        fmt::format_to(it, "{}", static_cast<unsigned>(v[k]));
-      else
-        fmt::format_to(it, "{}", v[k]);  // doubles: the shortest digits that round-trip
-      m_xml += (k + 1) % components == 0 ? '\n' : ' ';
-    }
+    flush();
+    // a tuple per line; doubles with the shortest digits that round-trip
+    const auto c = static_cast<std::size_t>(components);
+    auto tuples = [&](std::size_t lo, std::size_t hi, fmt::memory_buffer& out) {
+      auto o = std::back_inserter(out);
+      for (std::size_t k = lo * c; k < hi * c; ++k) {
+        if constexpr (std::is_same_v<T, std::uint8_t>)
+          fmt::format_to(o, FMT_COMPILE("{}"), static_cast<unsigned>(v[k]));
+        else
+          fmt::format_to(o, FMT_COMPILE("{}"), v[k]);
+        out.push_back((k + 1) % c == 0 ? '\n' : ' ');
+      }
+    };
+    format_in_blocks(v.size() / c, m_threads, tuples, m_sink);
     m_xml += "</DataArray>\n";
   }
 
-  template <class T>
-  void append_block(const std::vector<T>& v) {
-    const std::uint64_t bytes = v.size() * sizeof(T);
-    char header[sizeof bytes];
-    std::memcpy(header, &bytes, sizeof bytes);
-    m_appended.append(header, sizeof bytes);
-    if (bytes > 0) m_appended.append(reinterpret_cast<const char*>(v.data()), bytes);
-  }
-
   bool m_binary;
-  std::string m_xml;
-  std::string m_appended;
+  int m_threads;
+  const TextSink& m_sink;
+  std::string m_xml;                         // XML not yet handed to the sink
+  std::vector<std::string_view> m_appended;  // raw_binary: the arrays' bytes, in order
+  std::uint64_t m_appended_bytes = 0;        // their offsets: headers and data so far
 };
 
-std::string serialize(const Grid& g, VtkEncoding encoding) {
+void serialize(const Grid& g, VtkEncoding encoding, int threads, const TextSink& sink) {
   if (encoding == VtkEncoding::ascii && !all_finite(g)) encoding = VtkEncoding::raw_binary;
-  return Serializer(encoding).run(g);
+  Serializer(encoding, threads, sink).run(g);
+}
+
+std::string serialize(const Grid& g, VtkEncoding encoding) {
+  std::string text;
+  serialize(g, encoding, 1, [&](std::string_view piece) { text.append(piece); });
+  return text;
 }
 
 void add_time(Grid& g, double time) {
@@ -372,9 +399,12 @@ std::string pvd_collection(const std::vector<PvdEntry>& entries) {
   return out;
 }
 
+namespace {
+
+/// The particles' grid of particles_vtu.
 template <int D>
-std::string particles_vtu(const ParticleStore<D>& p, double time, VtkEncoding encoding,
-                          const std::vector<std::string>& material_names) {
+Grid particle_grid(const ParticleStore<D>& p, double time,
+                   const std::vector<std::string>& material_names) {
   const std::size_t n = p.size();
   Grid g;
   g.comments.push_back(fmt::format("thermodem particles, dimension {}, t = {} s", D, time));
@@ -418,7 +448,22 @@ std::string particles_vtu(const ParticleStore<D>& p, double time, VtkEncoding en
   g.point_data.push_back({"material", 1, std::move(material)});
   g.point_data.push_back({"id", 1, p.id});
   g.point_data.push_back({"flags", 1, p.flags});
-  return serialize(g, encoding);
+  return g;
+}
+
+}  // namespace
+
+template <int D>
+void write_particles_vtu(const ParticleStore<D>& p, double time, VtkEncoding encoding,
+                         const std::vector<std::string>& material_names, int threads,
+                         const TextSink& sink) {
+  serialize(particle_grid(p, time, material_names), encoding, threads, sink);
+}
+
+template <int D>
+std::string particles_vtu(const ParticleStore<D>& p, double time, VtkEncoding encoding,
+                          const std::vector<std::string>& material_names) {
+  return serialize(particle_grid(p, time, material_names), encoding);
 }
 
 template <int D>
@@ -486,8 +531,10 @@ std::string VtkSeriesWriter::walls_file_name(std::size_t index) {
 template <int D>
 std::string VtkSeriesWriter::write(double time, const ParticleStore<D>& particles) {
   const std::string name = snapshot_file_name(count());
-  write_file_atomically(m_directory / name,
-                        particles_vtu(particles, time, m_encoding, m_material_names));
+  AtomicFileWriter file(m_directory / name);
+  write_particles_vtu(particles, time, m_encoding, m_material_names, m_threads,
+                      [&](std::string_view piece) { file.write(piece); });
+  file.commit();
   std::vector<PvdEntry> next = m_particles;
   next.push_back({time, name});
   write_file_atomically(m_directory / "particles.pvd", pvd_collection(next));
@@ -508,6 +555,10 @@ std::string VtkSeriesWriter::write(double time, const ParticleStore<D>& particle
   return name;
 }
 
+template void write_particles_vtu<2>(const ParticleStore<2>&, double, VtkEncoding,
+                                     const std::vector<std::string>&, int, const TextSink&);
+template void write_particles_vtu<3>(const ParticleStore<3>&, double, VtkEncoding,
+                                     const std::vector<std::string>&, int, const TextSink&);
 template std::string particles_vtu<2>(const ParticleStore<2>&, double, VtkEncoding,
                                       const std::vector<std::string>&);
 template std::string particles_vtu<3>(const ParticleStore<3>&, double, VtkEncoding,

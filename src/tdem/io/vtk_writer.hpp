@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tdem/io/text_blocks.hpp"
 #include "tdem/state/particle_store.hpp"
 #include "tdem/wall/wall.hpp"
 
@@ -48,6 +49,13 @@ std::string particles_vtu(const ParticleStore<D>& particles, double time,
                           VtkEncoding encoding = VtkEncoding::ascii,
                           const std::vector<std::string>& material_names = {});
 
+/// particles_vtu's text handed to `sink` piece by piece, the ASCII arrays formatted on
+/// `threads` threads (the text is the same for any count).
+template <int D>
+void write_particles_vtu(const ParticleStore<D>& particles, double time, VtkEncoding encoding,
+                         const std::vector<std::string>& material_names, int threads,
+                         const TextSink& sink);
+
 /// The .vtu text of the walls at time `time` [s]: a plane becomes a polygon (3D) or a line
 /// segment (2D), the cut of the plane through the particles' bounding box (grown by 5 %)
 /// moved along the normal onto the plane; a cylinder becomes rings around its axis plus
@@ -72,6 +80,8 @@ class VtkSeriesWriter {
 
   /// Material names by id, recorded in each particle file (optional).
   void set_material_names(std::vector<std::string> names) { m_material_names = std::move(names); }
+  /// Threads that format the ASCII arrays of the particle files (default 1).
+  void set_threads(int threads) { m_threads = threads; }
 
   /// Writes snapshot_NNNNNN.vtu (NNNNNN = count()) of the particles at simulated time
   /// `time` [s] and rewrites particles.pvd. Returns the file name written. Throws
@@ -104,6 +114,7 @@ class VtkSeriesWriter {
   std::filesystem::path m_directory;
   VtkEncoding m_encoding;
   std::vector<std::string> m_material_names;
+  int m_threads = 1;
   std::vector<PvdEntry> m_particles;
   std::vector<PvdEntry> m_walls;
 };
