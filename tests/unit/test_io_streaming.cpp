@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,18 @@ TEST(IoTextBlocks, EveryRowOnceInOrderForAnyThreadCount) {
     });
     EXPECT_TRUE(same_text(text, expected)) << threads << " threads";
     EXPECT_EQ(pieces, 8) << threads << " threads";  // one piece per block
+  }
+  // a block that fails: the error comes out of the call, not out of the OpenMP region
+  for (int threads : {1, 2}) {
+    auto failing = [&](std::size_t lo, std::size_t hi, fmt::memory_buffer& out) {
+      if (lo == 3 * kTextBlockRows) throw std::runtime_error("out of memory");
+      format(lo, hi, out);
+    };
+    std::string text;
+    EXPECT_THROW(tdem::io::format_in_blocks(n, threads, failing,
+                                            [&](std::string_view piece) { text.append(piece); }),
+                 std::runtime_error);
+    EXPECT_LT(text.size(), expected.size());
   }
   std::string none;
   tdem::io::format_in_blocks(0, 2, format, [&](std::string_view piece) { none.append(piece); });

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <string_view>
 #include <vector>
@@ -23,10 +24,10 @@ inline constexpr std::size_t kTextBlockRows = 4096;
 
 /// Formats rows [0, n) in blocks of kTextBlockRows rows on `threads` threads and hands the
 /// text of the blocks to `sink` in row order, so the text is the same for any thread count.
-/// format(lo, hi, buffer) appends the text of rows [lo, hi) to buffer (a fmt::memory_buffer)
-/// and must not throw (it runs inside an OpenMP region: formatting with fixed specifications
-/// throws only when memory runs out). Each round formats 2 x threads blocks, then hands them
-/// on; the buffers are reused from round to round.
+/// format(lo, hi, buffer) appends the text of rows [lo, hi) to buffer (a fmt::memory_buffer).
+/// Each round formats 2 x threads blocks, then hands them on; the buffers are reused from
+/// round to round. An exception of format (memory running out) is rethrown after the round,
+/// one of sink's stops the writing: nothing escapes the OpenMP region.
 template <class Format>
 void format_in_blocks(std::size_t n, int threads, const Format& format, const TextSink& sink) {
   threads = std::max(threads, 1);
@@ -35,10 +36,15 @@ void format_in_blocks(std::size_t n, int threads, const Format& format, const Te
   for (std::size_t first = 0; first < n; first += blocks_per_round * kTextBlockRows) {
     const auto blocks = static_cast<long>(
         std::min(blocks_per_round, (n - first + kTextBlockRows - 1) / kTextBlockRows));
+    std::vector<std::exception_ptr> failed(blocks_per_round);
     auto one_block = [&](long b) {
       const std::size_t lo = first + static_cast<std::size_t>(b) * kTextBlockRows;
-      buffers[b].clear();
-      format(lo, std::min(n, lo + kTextBlockRows), buffers[b]);
+      try {
+        buffers[b].clear();
+        format(lo, std::min(n, lo + kTextBlockRows), buffers[b]);
+      } catch (...) {
+        failed[b] = std::current_exception();
+      }
     };
     if (threads == 1 || blocks == 1) {
       for (long b = 0; b < blocks; ++b) one_block(b);
@@ -46,6 +52,8 @@ void format_in_blocks(std::size_t n, int threads, const Format& format, const Te
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
       for (long b = 0; b < blocks; ++b) one_block(b);
     }
+    for (const auto& e : failed)
+      if (e) std::rethrow_exception(e);
     for (long b = 0; b < blocks; ++b) sink(std::string_view(buffers[b].data(), buffers[b].size()));
   }
 }

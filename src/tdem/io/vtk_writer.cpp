@@ -11,6 +11,8 @@
 #include <iterator>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <stdexcept>
 #include <system_error>
 #include <type_traits>
@@ -28,11 +30,26 @@ namespace {
 
 using Values = std::variant<std::vector<double>, std::vector<std::int64_t>,
                             std::vector<std::int32_t>, std::vector<std::uint8_t>>;
+using View = std::variant<std::span<const double>, std::span<const std::int64_t>,
+                          std::span<const std::int32_t>, std::span<const std::uint8_t>>;
 
 struct DataArray {
+  DataArray(std::string n, int c, Values v)
+      : name(std::move(n)), components(c), values(std::move(v)) {}
+  /// The caller's array, which must outlive the grid's writing.
+  static DataArray borrow(std::string n, int c, View v) {
+    DataArray a(std::move(n), c, Values{});
+    a.borrowed = v;
+    return a;
+  }
   std::string name;
   int components = 1;
-  Values values;
+  Values values;                 // the grid's own copy, or
+  std::optional<View> borrowed;  // the caller's array
+  View data() const {
+    if (borrowed) return *borrowed;
+    return std::visit([](const auto& v) -> View { return std::span(v.data(), v.size()); }, values);
+  }
 };
 
 constexpr int kVtkVertex = 1;
@@ -41,7 +58,8 @@ constexpr int kVtkPolyLine = 4;
 constexpr int kVtkPolygon = 7;
 
 struct Grid {
-  std::vector<double> points;  // x, y, z per point [m]
+  std::vector<double> points;                              // x, y, z per point [m], or
+  std::optional<std::span<const double>> borrowed_points;  // the caller's
   std::vector<std::int64_t> connectivity;
   std::vector<std::int64_t> offsets;  // end of each cell in connectivity
   std::vector<std::uint8_t> types;
@@ -49,7 +67,10 @@ struct Grid {
   std::string scalars, vectors;  // active point attributes
   std::vector<std::string> comments;
 
-  std::size_t n_points() const { return points.size() / 3; }
+  std::span<const double> point_values() const {
+    return borrowed_points ? *borrowed_points : std::span<const double>(points);
+  }
+  std::size_t n_points() const { return point_values().size() / 3; }
   std::size_t n_cells() const { return types.size(); }
   std::int64_t add_point(double x, double y, double z) {
     points.insert(points.end(), {x, y, z});
@@ -74,16 +95,17 @@ constexpr const char* type_name() {
     return "UInt8";
 }
 
-bool finite(const std::vector<double>& v) {
+bool finite(std::span<const double> v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
 }
 
 bool all_finite(const Grid& g) {
-  if (!finite(g.points)) return false;
+  if (!finite(g.point_values())) return false;
   for (const auto* group : {&g.point_data, &g.cell_data, &g.field_data})
-    for (const auto& a : *group)
-      if (const auto* d = std::get_if<std::vector<double>>(&a.values); d && !finite(*d))
-        return false;
+    for (const auto& a : *group) {
+      const View v = a.data();
+      if (const auto* d = std::get_if<std::span<const double>>(&v); d && !finite(*d)) return false;
+    }
   return true;
 }
 
@@ -157,11 +179,11 @@ class Serializer {
     m_xml += "</PointData>\n<CellData>\n";
     for (const auto& a : g.cell_data) array(a, false);
     m_xml += "</CellData>\n<Points>\n";
-    array("Points", 3, g.points, false);
+    array("Points", 3, g.point_values(), false);
     m_xml += "</Points>\n<Cells>\n";
-    array("connectivity", 1, g.connectivity, false);
-    array("offsets", 1, g.offsets, false);
-    array("types", 1, g.types, false);
+    array("connectivity", 1, std::span<const std::int64_t>(g.connectivity), false);
+    array("offsets", 1, std::span<const std::int64_t>(g.offsets), false);
+    array("types", 1, std::span<const std::uint8_t>(g.types), false);
     m_xml += "</Cells>\n</Piece>\n</UnstructuredGrid>\n";
     if (m_binary) {
       m_xml += "<AppendedData encoding=\"raw\">\n_";
@@ -187,11 +209,11 @@ class Serializer {
   }
 
   void array(const DataArray& a, bool field) {
-    std::visit([&](const auto& v) { array(a.name, a.components, v, field); }, a.values);
+    std::visit([&](const auto& v) { array(a.name, a.components, v, field); }, a.data());
   }
 
   template <class T>
-  void array(const std::string& name, int components, const std::vector<T>& v, bool field) {
+  void array(const std::string& name, int components, std::span<const T> v, bool field) {
     auto it = std::back_inserter(m_xml);
     fmt::format_to(it, "<DataArray type=\"{}\" Name=\"{}\"", type_name<T>(), xml_attribute(name));
     if (components != 1) fmt::format_to(it, " NumberOfComponents=\"{}\"", components);
@@ -416,19 +438,27 @@ Grid particle_grid(const ParticleStore<D>& p, double time,
     g.comments.push_back(s);
   }
   add_time(g, time);
-  g.points.reserve(3 * n);
+  // The store's arrays are borrowed, not copied (at 1e6 particles a copy is ~110 MB of
+  // fresh pages); in 2D the points, velocities and spins get their zero z components here.
+  auto doubles = [n](const auto& vectors) {  // (a Vec<3> is 3 packed doubles)
+    static_assert(sizeof(vectors[0]) == 3 * sizeof(double));
+    return View(std::span<const double>(reinterpret_cast<const double*>(vectors.data()), 3 * n));
+  };
+  auto borrow = [](const char* name, const auto& values) {
+    return DataArray::borrow(name, 1, std::span(values.data(), values.size()));
+  };
   std::vector<double> vel, spin;
-  vel.reserve(3 * n);
-  spin.reserve(3 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto x = to3(p.x[i]);
-    const auto v = to3(p.v[i]);
-    g.points.insert(g.points.end(), x.begin(), x.end());
-    vel.insert(vel.end(), v.begin(), v.end());
-    if constexpr (D == 2)
+  if constexpr (D == 3) {
+    g.borrowed_points = std::get<std::span<const double>>(doubles(p.x));
+  } else {
+    g.points.reserve(3 * n);
+    vel.reserve(3 * n);
+    spin.reserve(3 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      g.points.insert(g.points.end(), {p.x[i][0], p.x[i][1], 0.0});
+      vel.insert(vel.end(), {p.v[i][0], p.v[i][1], 0.0});
       spin.insert(spin.end(), {0.0, 0.0, p.w[i]});
-    else
-      spin.insert(spin.end(), {p.w[i][0], p.w[i][1], p.w[i][2]});
+    }
   }
   g.connectivity.resize(n);
   g.offsets.resize(n);
@@ -437,17 +467,22 @@ Grid particle_grid(const ParticleStore<D>& p, double time,
     g.offsets[i] = static_cast<std::int64_t>(i + 1);
   }
   g.types.assign(n, static_cast<std::uint8_t>(kVtkVertex));
-  std::vector<std::int32_t> material(p.material.begin(), p.material.end());
+  static_assert(std::is_same_v<int, std::int32_t>, "material ids are written as Int32");
   g.scalars = "temperature";
   g.vectors = "velocity";
-  g.point_data.push_back({"radius", 1, p.radius});
-  g.point_data.push_back({"velocity", 3, std::move(vel)});
-  g.point_data.push_back({"angular_velocity", 3, std::move(spin)});
-  g.point_data.push_back({"temperature", 1, p.temperature});
-  g.point_data.push_back({"heat_rate", 1, p.heat_rate});
-  g.point_data.push_back({"material", 1, std::move(material)});
-  g.point_data.push_back({"id", 1, p.id});
-  g.point_data.push_back({"flags", 1, p.flags});
+  g.point_data.push_back(borrow("radius", p.radius));
+  if constexpr (D == 3) {
+    g.point_data.push_back(DataArray::borrow("velocity", 3, doubles(p.v)));
+    g.point_data.push_back(DataArray::borrow("angular_velocity", 3, doubles(p.w)));
+  } else {
+    g.point_data.push_back({"velocity", 3, std::move(vel)});
+    g.point_data.push_back({"angular_velocity", 3, std::move(spin)});
+  }
+  g.point_data.push_back(borrow("temperature", p.temperature));
+  g.point_data.push_back(borrow("heat_rate", p.heat_rate));
+  g.point_data.push_back(borrow("material", p.material));
+  g.point_data.push_back(borrow("id", p.id));
+  g.point_data.push_back(borrow("flags", p.flags));
   return g;
 }
 
