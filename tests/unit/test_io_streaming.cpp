@@ -39,10 +39,17 @@ std::size_t files_in(const fs::path& dir) {
   return n;
 }
 
-TEST(IoAtomicFileWriter, PiecesBecomeTheFileOnlyAtCommit) {
+TEST(IoAtomicFileWriter, PiecesBecomeTheFileAtCommitAndAnAbandonedWriteLeavesNoTrace) {
   ScratchDir dir;
   const fs::path target = dir.path() / "snapshot_000000.csv";
   tdem::io::write_file_atomically(target, "earlier");
+  {
+    AtomicFileWriter out(target);
+    out.write("half of a file");
+    // destroyed without commit, as when formatting throws half-way
+  }
+  EXPECT_EQ(tdem::test::read_text(target.string()), "earlier");
+  EXPECT_EQ(files_in(dir.path()), 1u);  // no temporary file left
   {
     AtomicFileWriter out(target);
     out.write("new ");
@@ -51,19 +58,6 @@ TEST(IoAtomicFileWriter, PiecesBecomeTheFileOnlyAtCommit) {
     out.commit();
   }
   EXPECT_EQ(tdem::test::read_text(target.string()), "new text");
-  EXPECT_EQ(files_in(dir.path()), 1u);  // no temporary file left
-}
-
-TEST(IoAtomicFileWriter, AbandonedWriteKeepsTheEarlierFileAndLeavesNoTemporary) {
-  ScratchDir dir;
-  const fs::path target = dir.path() / "energy.csv";
-  tdem::io::write_file_atomically(target, "earlier");
-  {
-    AtomicFileWriter out(target);
-    out.write("half of a file");
-    // destroyed without commit, as when formatting throws half-way
-  }
-  EXPECT_EQ(tdem::test::read_text(target.string()), "earlier");
   EXPECT_EQ(files_in(dir.path()), 1u);
 }
 

@@ -326,10 +326,7 @@ void RunObserver<D>::write_snapshot(const Simulation<D>& sim) {
   const std::string name = snapshot_name(static_cast<long>(m_summary.snapshots.size()));
   write_snapshot_csv_file<D>(sim, m_dir.path() / name);
   std::string vtu;
-  if (m_vtk) {
-    m_vtk->set_threads(sim.thread_count());
-    vtu = m_vtk->write(sim.time(), sim.particles, sim.walls);
-  }
+  if (m_vtk) vtu = m_vtk->write(sim.time(), sim.particles, sim.walls, sim.thread_count());
   m_summary.snapshots.push_back({name, sim.step_count(), sim.time(), vtu});
   m_snapshot_step = sim.step_count();
   m_snapshot_time = sim.time();

@@ -323,10 +323,10 @@ std::string VtkSeriesWriter::walls_file_name(std::size_t index) {
 }
 
 template <int D>
-std::string VtkSeriesWriter::write(double time, const ParticleStore<D>& particles) {
+std::string VtkSeriesWriter::write(double time, const ParticleStore<D>& particles, int threads) {
   const std::string name = snapshot_file_name(count());
   AtomicFileWriter file(m_directory / name);
-  write_particles_vtu(particles, time, m_encoding, m_material_names, m_threads,
+  write_particles_vtu(particles, time, m_encoding, m_material_names, threads,
                       [&](std::string_view piece) { file.write(piece); });
   file.commit();
   std::vector<PvdEntry> next = m_particles;
@@ -338,8 +338,8 @@ std::string VtkSeriesWriter::write(double time, const ParticleStore<D>& particle
 
 template <int D>
 std::string VtkSeriesWriter::write(double time, const ParticleStore<D>& particles,
-                                   const std::vector<Wall<D>>& walls) {
-  const std::string name = write(time, particles);
+                                   const std::vector<Wall<D>>& walls, int threads) {
+  const std::string name = write(time, particles, threads);
   const std::string walls_name = walls_file_name(count() - 1);
   write_file_atomically(m_directory / walls_name, walls_vtu(walls, particles, time, m_encoding));
   std::vector<PvdEntry> next = m_walls;
@@ -361,11 +361,11 @@ template std::string walls_vtu<2>(const std::vector<Wall<2>>&, const ParticleSto
                                   VtkEncoding);
 template std::string walls_vtu<3>(const std::vector<Wall<3>>&, const ParticleStore<3>&, double,
                                   VtkEncoding);
-template std::string VtkSeriesWriter::write<2>(double, const ParticleStore<2>&);
-template std::string VtkSeriesWriter::write<3>(double, const ParticleStore<3>&);
+template std::string VtkSeriesWriter::write<2>(double, const ParticleStore<2>&, int);
+template std::string VtkSeriesWriter::write<3>(double, const ParticleStore<3>&, int);
 template std::string VtkSeriesWriter::write<2>(double, const ParticleStore<2>&,
-                                               const std::vector<Wall<2>>&);
+                                               const std::vector<Wall<2>>&, int);
 template std::string VtkSeriesWriter::write<3>(double, const ParticleStore<3>&,
-                                               const std::vector<Wall<3>>&);
+                                               const std::vector<Wall<3>>&, int);
 
 }  // namespace tdem::io

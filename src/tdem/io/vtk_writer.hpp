@@ -80,19 +80,18 @@ class VtkSeriesWriter {
 
   /// Material names by id, recorded in each particle file (optional).
   void set_material_names(std::vector<std::string> names) { m_material_names = std::move(names); }
-  /// Threads that format the ASCII arrays of the particle files (default 1).
-  void set_threads(int threads) { m_threads = threads; }
 
   /// Writes snapshot_NNNNNN.vtu (NNNNNN = count()) of the particles at simulated time
-  /// `time` [s] and rewrites particles.pvd. Returns the file name written. Throws
-  /// std::runtime_error when a file cannot be written (the series is left as it was).
+  /// `time` [s], its ASCII arrays formatted on `threads` threads, and rewrites
+  /// particles.pvd. Returns the file name written. Throws std::runtime_error when a file
+  /// cannot be written (the series is left as it was).
   template <int D>
-  std::string write(double time, const ParticleStore<D>& particles);
+  std::string write(double time, const ParticleStore<D>& particles, int threads = 1);
 
   /// The same, and also walls_NNNNNN.vtu and walls.pvd.
   template <int D>
   std::string write(double time, const ParticleStore<D>& particles,
-                    const std::vector<Wall<D>>& walls);
+                    const std::vector<Wall<D>>& walls, int threads = 1);
 
   /// Snapshots written so far.
   std::size_t count() const { return m_particles.size(); }
@@ -114,7 +113,6 @@ class VtkSeriesWriter {
   std::filesystem::path m_directory;
   VtkEncoding m_encoding;
   std::vector<std::string> m_material_names;
-  int m_threads = 1;
   std::vector<PvdEntry> m_particles;
   std::vector<PvdEntry> m_walls;
 };

@@ -453,10 +453,13 @@ bool Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double t
     for (RowSlice sl; next_thread_rows(thread, by_parts, sl);) {
       double heat = 0.0;
       for (std::uint32_t i = sl.lo; i < sl.hi; ++i) {
-        // the parts' pair sums, in part order: the part of row i and the earlier ones that
-        // reach i (acc_hi is non-decreasing); then the walls'. Zeroes what it read, for the next
-        // evaluation (every part's entry for i is read here, once).
-        int last = static_cast<int>(std::upper_bound(split + 1, split + np, i) - (split + 1));
+        // the parts' pair sums, in part order: the part of row i (the slice's, when the
+        // slices are the parts) and the earlier ones that reach i (acc_hi is non-decreasing);
+        // then the walls'. Zeroes what it read, for the next evaluation (every part's entry
+        // for i is read here, once).
+        const int last =
+            by_parts ? sl.slice
+                     : static_cast<int>(std::upper_bound(split + 1, split + np, i) - (split + 1));
         int first = last;
         while (first > 0 && acc_hi[first - 1] > i) --first;
         Acc s{};
