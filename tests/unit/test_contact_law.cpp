@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "tdem/contact/hertz_mindlin.hpp"
+#include "hertz_mindlin_oracle.hpp"
 #include "tdem/contact/restitution.hpp"
 
 namespace {

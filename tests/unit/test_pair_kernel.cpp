@@ -1,8 +1,9 @@
-// The vectorised contact law of the engine's pair loop (evaluate_pair_lane,
-// src/tdem/sim/pair_chunk.hpp) against the reference contact law tdem::evaluate_contact,
-// contact by contact, to round-off: random contacts in stick and in gross slip, with and
-// without history, one material and two, 2D and 3D; and what it books for a contact that
-// opens against release_contact.
+// The engine's law `hertz_mindlin` as its vector loops run it (evaluate_lane,
+// src/tdem/sim/pair_chunk.hpp, with law_hertz_mindlin.hpp) against the independent textbook
+// oracle evaluate_contact (hertz_mindlin_oracle.hpp), contact by contact, to round-off:
+// random contacts in stick and in gross slip, with and without history, one material and
+// two, 2D and 3D; and what it books for a contact that opens against the oracle's
+// release_contact.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +11,8 @@
 #include <random>
 #include <vector>
 
-#include "tdem/contact/hertz_mindlin.hpp"
+#include "hertz_mindlin_oracle.hpp"
+#include "tdem/contact/law_hertz_mindlin.hpp"
 #include "tdem/sim/pair_chunk.hpp"
 #include "tdem/validation/scenes.hpp"
 
@@ -104,7 +106,8 @@ void compare_with_reference(bool per_pair, double friction, unsigned seed) {
   // the lanes as the engine's vector loop runs them
 #pragma omp simd
   for (int l = 0; l < count; ++l)
-    evaluate_pair_lane<D>(lanes[l], PairChunkParams::of(materials.pair(0, mat_j[l]), opt), dt);
+    evaluate_lane<HertzMindlinLaw, D>(lanes[l], PairConstants::of(materials.pair(0, mat_j[l]), opt),
+                                      dt);
 
   for (int l = 0; l < count; ++l) {
     const PairParams& pp = materials.pair(0, mat_j[l]);

@@ -1,16 +1,18 @@
 #pragma once
 // What a contact remembers from one step to the next: the tangential spring, and the
 // forces and spring energy of the previous step, so that dissipation is booked with the
-// trapezoidal rule over each step (consistent with velocity Verlet to second order).
+// trapezoidal rule over each step (consistent with velocity Verlet to second order), and
+// the history its contact law declares (contact_law.hpp: kHistory doubles).
 //
-// Compact layout (8 doubles in 3D, one cache line): the previous step's spring force and
-// spring energy are not stored but follow from the spring and the tangential stiffness of
-// that step, f_s = -s_t xi and E_s = s_t |xi|^2 / 2 (the same arithmetic that produced them).
+// The previous step's spring force and spring energy are not stored but follow from the
+// spring and the tangential stiffness of that step, f_s = -s_t xi and E_s = s_t |xi|^2 / 2
+// (the same arithmetic that produced them).
 #include <array>
 #include <cstddef>
 #include <span>
 #include <vector>
 
+#include "tdem/contact/law_limits.hpp"
 #include "tdem/core/aligned_allocator.hpp"
 #include "tdem/core/vec.hpp"
 
@@ -22,21 +24,26 @@ struct ContactHistory {
   double stiffness = 0.0;       ///< tangential stiffness s_t of the previous step [N/m]
   Vec<D> tangential_damping{};  ///< tangential dashpot force on i, previous step [N]
   double normal_damping = 0.0;  ///< normal dashpot force (repulsive > 0), previous step [N]
+  double law[kLawHistory] = {}; ///< the contact law's own history (its kHistory first)
 
   /// Tangential spring force on i of the previous step [N].
   Vec<D> spring_force() const { return -stiffness * xi; }
   /// Tangential spring energy of the previous step [J].
   double spring_energy() const { return 0.5 * stiffness * norm2(xi); }
 
-  bool active() const { return normal_damping != 0.0 || xi != Vec<D>{}; }
+  bool active() const {
+    bool any = normal_damping != 0.0 || xi != Vec<D>{};
+    for (double v : law) any = any || v != 0.0;
+    return any;
+  }
 };
 
 /// The histories of a neighbour list's pairs as columns, one per component, over the pair
 /// slots k, so that the pair kernel loads and stores them as vectors over consecutive slots
-/// (src/tdem/sim/pair_chunk.hpp). Same fields as ContactHistory. A slot's conductance [W/K] is
-/// not kept: it and the tangential stiffness are both proportional to the contact radius
-/// (H = 2 k a', s_t = 8 G* a), so readers take H = (H / s_t) s_t from the stiffness column
-/// (Simulation::slot_conductance), which saves the kernel one column's traffic per slot.
+/// (src/tdem/sim/pair_chunk.hpp). Same fields as ContactHistory, and one column more that is
+/// not history: the slot's conductance of the last force evaluation [W/K] (0 apart), which
+/// the thermal limit, the sub-steps and the relaxation's graph read. The kernel of a law
+/// touches only the law columns the law declares.
 ///
 /// The columns share one buffer, aligned on a cache line, and are staggered: column c starts
 /// c cache lines past a multiple of 4 KiB from the first, so that the kernel's 2D + 2 streams fall
@@ -45,7 +52,8 @@ struct ContactHistory {
 template <int D>
 class ContactHistoryColumns {
  public:
-  static constexpr int kColumns = 2 * D + 2;  // xi, stiffness, damping, normal
+  // xi, stiffness, damping, normal, the law's, conductance
+  static constexpr int kColumns = 2 * D + 2 + kLawHistory + 1;
 
   std::size_t size() const { return m_size; }
   /// n slots, every one without history.
@@ -64,6 +72,10 @@ class ContactHistoryColumns {
   const double* tangential_damping(int a) const { return column(D + 1 + a); }
   double* normal_damping() { return column(2 * D + 1); }  ///< [N]
   const double* normal_damping() const { return column(2 * D + 1); }
+  double* law(int c) { return column(2 * D + 2 + c); }  ///< the law's column c
+  const double* law(int c) const { return column(2 * D + 2 + c); }
+  double* conductance() { return column(kColumns - 1); }  ///< [W/K]
+  const double* conductance() const { return column(kColumns - 1); }
 
   ContactHistory<D> get(std::size_t k) const {
     ContactHistory<D> h;
@@ -73,6 +85,7 @@ class ContactHistoryColumns {
     }
     h.stiffness = stiffness()[k];
     h.normal_damping = normal_damping()[k];
+    for (int c = 0; c < kLawHistory; ++c) h.law[c] = law(c)[k];
     return h;
   }
   void set(std::size_t k, const ContactHistory<D>& h) {
@@ -82,6 +95,7 @@ class ContactHistoryColumns {
     }
     stiffness()[k] = h.stiffness;
     normal_damping()[k] = h.normal_damping;
+    for (int c = 0; c < kLawHistory; ++c) law(c)[k] = h.law[c];
   }
   bool active(std::size_t k) const { return get(k).active(); }
   /// Slot `to` of this takes slot `from` of `other`.

@@ -13,9 +13,10 @@ namespace tdem::io {
 /// Format version of the payload; a checkpoint of another version is refused (2: contact
 /// history stored as columns).
 constexpr std::uint32_t kCheckpointVersion =
-    5;  // 3: wall contact data per candidate slot; pair history and conductances in one buffer;
+    6;  // 3: wall contact data per candidate slot; pair history and conductances in one buffer;
         // 4: no conductance column (it follows from the stiffness column); 5: stages' loop
-        // clock
+        // clock; 6: the contact laws' history columns, the conductance column again, the
+        // plastic-work accounts
 
 /// FNV-1a 64-bit hash of bytes.
 std::uint64_t fnv1a64(const void* data, std::size_t size);

@@ -18,15 +18,17 @@ inline constexpr std::pair<const char*, double EnergyLedger::*> kLedgerFields[] 
     {"heat_walls", &EnergyLedger::heat_walls},
     {"heat_thermostats", &EnergyLedger::heat_thermostats},
     {"dissipated", &EnergyLedger::dissipated},
+    {"cold_work", &EnergyLedger::cold_work},
     {"friction_heat", &EnergyLedger::friction_heat},
     {"damping_heat", &EnergyLedger::damping_heat},
     {"mindlin_work", &EnergyLedger::mindlin_work},
+    {"plastic_heat", &EnergyLedger::plastic_heat},
 };
 
 /// True for the fields that break down another account by cause (not accounts themselves).
 constexpr bool is_breakdown_field(double EnergyLedger::*member) {
   return member == &EnergyLedger::friction_heat || member == &EnergyLedger::damping_heat ||
-         member == &EnergyLedger::mindlin_work;
+         member == &EnergyLedger::mindlin_work || member == &EnergyLedger::plastic_heat;
 }
 
 }  // namespace tdem::io

@@ -1,16 +1,17 @@
 #pragma once
-// The vectorisable middle of the engine's pair kernel: the Hertz–Mindlin law of
-// tdem::evaluate_contact (src/tdem/contact/hertz_mindlin.hpp) without rolling resistance,
-// written for one pair without a branch in four parts (pair_lane_geometry, pair_lane_spring,
-// pair_lane_cutback, pair_lane_friction; evaluate_pair_lane is the four in a row), so that
-// the pair kernel's four loops over a chunk of list slots (evaluate_slots) evaluate several
-// contacts per instruction (2 lanes with SSE2, 4 with AVX2, 8 with AVX-512;
-// simulation_pairs.cpp), and the buffer those loops share and hand to the scatter into the
-// accumulators (PairBlock).
+// The vectorisable middle of the engine's pair kernel, for any contact law
+// (src/tdem/contact/contact_law.hpp). One contact is written without a branch in four
+// stages: pair_lane_geometry with the law's contact_radius, pair_lane_spring with the law's
+// normal, pair_lane_cutback and pair_lane_friction. evaluate_lane is the four in a row for
+// one contact (the reference path); the pair kernel's four loops over a chunk of list slots
+// (evaluate_slots) run the same stages over several contacts per instruction (2 lanes with
+// SSE2, 4 with AVX2, 8 with AVX-512; simulation_pairs.cpp). PairBlock is the buffer those
+// loops share and hand to the scatter into the accumulators. The tangential spring with its
+// Coulomb limit, the conduction, the heat and the books are common to every law.
 //
-// Same physics as evaluate_contact to round-off: the divisions of one contact are merged into
-// one (1/d, R* and m* from one reciprocal), and the two Coulomb cut-backs (gross slip, and
-// spring plus dashpot in stick) share one square root and one division.
+// The divisions of one contact are merged into one (1/d, R* and m* from one reciprocal), and
+// the two Coulomb cut-backs (gross slip, and spring plus dashpot in stick) share one square
+// root and one division.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -18,20 +19,16 @@
 #include <limits>
 
 #include "tdem/contact/contact_history.hpp"
-#include "tdem/contact/hertz_mindlin.hpp"
+#include "tdem/contact/contact_law.hpp"
 
 namespace tdem {
 
 /// Guards the divisions of lanes whose result is not selected (smallest normal double).
 inline constexpr double kTiny = std::numeric_limits<double>::min();
 
-/// List slots per chunk of the pair kernel: its buffer (60 doubles per slot in 3D, 30 KB)
-/// stays in L1.
+/// List slots per chunk of the pair kernel: its buffer (~70 doubles per slot in 3D) stays in
+/// the L1 and L2 caches.
 inline constexpr int kPairChunk = 64;
-
-/// Components of a spin: 3 in 3D, 1 (about z) in 2D.
-template <int D>
-inline constexpr int kSpinComponents = D == 3 ? 3 : 1;
 
 /// What the pair kernel reads of a particle, packed into one record: two cache lines in 3D
 /// (96 bytes, 32-byte aligned, so never three), one in 2D (64 bytes, aligned), instead of
@@ -46,25 +43,8 @@ struct alignas(D == 2 ? 64 : 32) PairParticle {
   double mass;         ///< [kg]
 };
 
-/// Material constants of one material pair, as the chunk kernel uses them.
-struct PairChunkParams {
-  double e2;                  ///< 2 E* [Pa]
-  double g8;                  ///< 8 G* [Pa]
-  double c_n, c_t;            ///< DampingConstants
-  double friction;            ///< mu [-]
-  double conductance_factor;  ///< H = conductance_factor a: 2 k_ij a_real / a [W/(m K)]
-  double heat_share_i;        ///< share of the dissipated heat that goes to i [-]
-  static PairChunkParams of(const PairParams& p, const ContactOptions& opt) {
-    const DampingConstants dc = DampingConstants::of(p);
-    return {2.0 * p.e_star, 8.0 * p.g_star,
-            dc.c_n,         dc.c_t,
-            p.friction,     opt.conduction ? 2.0 * p.conductivity * opt.contact_radius_factor : 0.0,
-            p.heat_share_i};
-  }
-};
-
 /// The pair kernel's buffer for one chunk of list slots (one per thread): the gather pass
-/// writes the inputs, the law's vector loop the results, which the scatter adds to the
+/// writes the inputs, the law's vector loops the results, which the scatter adds to the
 /// particles' accumulators. Slots whose pair is apart get zero results, or the heat that
 /// releasing the contact books.
 template <int D>
@@ -81,17 +61,20 @@ struct alignas(64) PairBlock {
   alignas(64) double m_den[N];             ///< [kg]
   alignas(64) double touching[N];          ///< 1 where the pair touches, else 0 (first loop)
   alignas(64) double temperature_drop[N];  ///< T_i - T_j [K]
-  // material constants per pair (used when the particles have several materials)
-  alignas(64) double e2[N], g8[N], c_n[N], c_t[N], friction_coefficient[N];
-  alignas(64) double conductance_factor[N], heat_share_i[N];
-  // the geometry, from the law's first loop to its second (PairLane's fields)
-  alignas(64) double n[D][N];     ///< [-]
-  alignas(64) double delta[N];    ///< [m]
-  alignas(64) double a_c[N];      ///< [m]
-  alignas(64) double sqrt_am[N];  ///< [sqrt(m kg)]
-  // the normal force and the spring's terms, from the second loop to the last
+  // constants per pair (used when the particles have several materials)
+  alignas(64) double law[kLawConstants][N];
+  alignas(64) double friction_coefficient[N], conductance_factor[N], heat_share_i[N];
+  // the geometry and the law's contact radius, from the first loop to the second
+  alignas(64) double n[D][N];   ///< [-]
+  alignas(64) double delta[N];  ///< [m]
+  alignas(64) double a_c[N];    ///< [m]
+  alignas(64) double aux[N];    ///< the law's
+  // the law's normal part and the spring's terms, from the second loop to the last
   alignas(64) double v_t[D][N];                      ///< [m/s]
   alignas(64) double f_n[N], f_elastic[N], f_nd[N];  ///< [N]
+  alignas(64) double s_t[N];                         ///< [N/m]
+  alignas(64) double gamma_t[N];                     ///< [N s/m]
+  alignas(64) double e_normal[N];                    ///< [J]
   alignas(64) double damping_normal[N];              ///< [J]
   alignas(64) double spring_old_v[N];                ///< [W]
   alignas(64) double spring_energy_old[N];           ///< [J]
@@ -112,78 +95,31 @@ struct alignas(64) PairBlock {
   alignas(64) double friction[N];       ///< slip heat [J]
   alignas(64) double damping[N];        ///< damping work, of contacts released too [J]
   alignas(64) double stiffness[N];      ///< stiffness-change work [J]
+  alignas(64) double plastic[N];        ///< plastic work [J]
   alignas(64) double overlap_ratio[N];  ///< delta / min(R_i, R_j) [-]
 
-  void set_params(int l, const PairChunkParams& q) {
-    e2[l] = q.e2;
-    g8[l] = q.g8;
-    c_n[l] = q.c_n;
-    c_t[l] = q.c_t;
+  /// Lane l's constants (the law's first kConstants).
+  template <int kConstants>
+  void set_params(int l, const PairConstants& q) {
+    for (int c = 0; c < kConstants; ++c) law[c][l] = q.law[c];
     friction_coefficient[l] = q.friction;
     conductance_factor[l] = q.conductance_factor;
     heat_share_i[l] = q.heat_share_i;
   }
-  PairChunkParams params(int l) const {
-    return {e2[l],          g8[l], c_n[l], c_t[l], friction_coefficient[l], conductance_factor[l],
-            heat_share_i[l]};
+  template <int kConstants>
+  PairConstants params(int l) const {
+    PairConstants q;
+    for (int c = 0; c < kConstants; ++c) q.law[c] = law[c][l];
+    q.friction = friction_coefficient[l];
+    q.conductance_factor = conductance_factor[l];
+    q.heat_share_i = heat_share_i[l];
+    return q;
   }
 };
 
-/// One touching pair as the contact law sees it, seen from i towards j: the inputs, the
-/// history (the previous step's on entry, the new one on return) and the results.
-template <int D>
-struct PairLane {
-  static constexpr int S = kSpinComponents<D>;
-  // inputs
-  double d[D];        ///< x_j - x_i [m]
-  double v_rel[D];    ///< v_i - v_j [m/s]
-  double w_lever[S];  ///< R_i w_i + R_j w_j [m/s]
-  double r_i, r_j;    ///< radii [m]
-  double m_num;       ///< m* = m_num / m_den [kg^2]
-  double m_den;       ///< [kg]
-  // history (ContactHistory's fields)
-  double xi[D];                  ///< tangential spring [m]
-  double stiffness;              ///< s_t [N/m]
-  double tangential_damping[D];  ///< [N]
-  double normal_damping;         ///< [N]
-  // the geometry (pair_lane_geometry), which the law (pair_lane_law) starts from
-  double dist2;    ///< |d|^2 [m^2]: the pair touches when dist2 < (R_i + R_j)^2
-  double n[D];     ///< unit normal from i to j [-]
-  double delta;    ///< overlap [m]
-  double a_c;      ///< contact radius sqrt(R* delta) [m]
-  double sqrt_am;  ///< sqrt(a_c m*) [sqrt(m kg)]
-  // the normal force and the stretched spring (pair_lane_spring), which the Coulomb cut-back
-  // (pair_lane_friction) starts from; the stretched spring is in xi
-  double v_t[D];             ///< tangential velocity of the contact points [m/s]
-  double f_n;                ///< normal force (repulsive > 0) [N]
-  double f_elastic;          ///< its elastic part [N]
-  double f_nd;               ///< its damping part [N]
-  double damping_normal;     ///< normal dashpot work over the step [J]
-  double spring_old_v;       ///< f_s,old . v_t [W]
-  double spring_energy_old;  ///< [J]
-  double damping_old_v;      ///< f_td,old . v_t [W]
-  // the Coulomb cut-back (pair_lane_cutback), which pair_lane_friction applies
-  double slide;  ///< 1 in gross slip, else 0
-  double scale;  ///< min(1, f_max / |f|) of the force that is cut back [-]
-  // results
-  double force[D];        ///< force on i [N]
-  double lever[S];        ///< n x f_t [N]: torque on i is R_i lever, on j R_j lever
-  double conductance;     ///< H [W/K]
-  double elastic;         ///< stored elastic energy [J]
-  double slip_heat;       ///< [J]
-  double damping_work;    ///< [J]
-  double stiffness_work;  ///< [J]
-  // what release_contact books for this pair if it has just come apart (from the entry
-  // history; both 0 without history)
-  double release_damping;    ///< [J]
-  double release_stiffness;  ///< [J]
-};
-
-/// The first part of the contact law of one pair: the normal, the overlap, the contact
-/// radius and the damping's sqrt(a m*), from d, the radii and the masses (the root of the
-/// law's chain of square roots and divisions). kWall: j is a wall (r_j = 0, m* = m_num /
-/// m_den, R* = R_i). The pair kernel runs it as its own vector loop over the chunk, so that
-/// the out-of-order core overlaps several lanes' latencies (pair_chunk.hpp: evaluate_slots).
+/// The geometry of one pair: the normal, the overlap, R* and m*, from d, the radii and the
+/// masses (the root of the law's chain of square roots and divisions). kWall: j is a wall
+/// (r_j = 0, m* = m_num / m_den, R* = R_i).
 template <int D, bool kWall = false>
 [[gnu::always_inline]] inline void pair_lane_geometry(PairLane<D>& c) {
   double dist2 = 0.0;
@@ -195,21 +131,18 @@ template <int D, bool kWall = false>
   const double inv = 1.0 / (dist * r_sum * m_den);
   const double inv_dist = r_sum * m_den * inv;
   for (int a = 0; a < D; ++a) c.n[a] = c.d[a] * inv_dist;
-  const double delta = r_sum - dist;
+  c.delta = r_sum - dist;
   // (a wall: r_j = 0 and R* = R_i)
-  const double r_eff = kWall ? ri : ri * rj * (dist * m_den) * inv;
-  const double m_eff = c.m_num * (dist * r_sum) * inv;
-  c.delta = delta;
-  c.a_c = std::sqrt(std::max(r_eff * delta, 0.0));  // 0 when apart: every lane finite
-  c.sqrt_am = std::sqrt(c.a_c * m_eff);
+  c.r_eff = kWall ? ri : ri * rj * (dist * m_den) * inv;
+  c.m_eff = c.m_num * (dist * r_sum) * inv;
 }
 
-/// The second part of the contact law of one pair (the body of the vector loops: no branch,
-/// every lane computes the same arithmetic), from pair_lane_geometry's results: the normal
-/// force, the tangential velocity, and the spring rotated into the tangent plane and
+/// The second stage of one contact (the body of the vector loops: no branch, every lane
+/// computes the same arithmetic), after the geometry and the law's contact radius: the law's
+/// normal force, the tangential velocity, and the spring rotated into the tangent plane and
 /// stretched over dt [s] (into c.xi), with the previous step's spring and dashpot terms.
-template <int D>
-[[gnu::always_inline]] inline void pair_lane_spring(PairLane<D>& c, const PairChunkParams& pp,
+template <class Law, int D>
+[[gnu::always_inline]] inline void pair_lane_spring(PairLane<D>& c, const PairConstants& q,
                                                     double dt) {
   double v[D], xi[D], n[D];
   for (int a = 0; a < D; ++a) {
@@ -217,21 +150,12 @@ template <int D>
     xi[a] = c.xi[a];
     n[a] = c.n[a];
   }
-  const double delta = c.delta;
-  const double s_n = pp.e2 * c.a_c, gamma_n = pp.c_n * c.sqrt_am;
-
-  // normal
-  double delta_dot = 0.0;
+  // normal: the law's
+  double delta_dot = 0.0;  // > 0 while approaching
   for (int a = 0; a < D; ++a) delta_dot += v[a] * n[a];
-  const double f_elastic = (2.0 / 3.0) * s_n * delta;
-  const double f_n_raw = f_elastic + gamma_n * delta_dot;
-  const double f_n = std::max(f_n_raw, 0.0);
-  const double f_nd = f_n - f_elastic;
+  Law::normal(c, q, delta_dot, dt);
   const double nd_old = c.normal_damping;
-  c.f_n = f_n;
-  c.f_elastic = f_elastic;
-  c.f_nd = f_nd;
-  c.damping_normal = 0.5 * (nd_old + f_nd) * delta_dot * dt;
+  c.damping_normal = 0.5 * (nd_old + c.f_nd) * delta_dot * dt;
 
   // tangential velocity of the contact points: v_rel + w_lever x n, less its normal part
   double v_c[D];
@@ -264,7 +188,7 @@ template <int D>
   c.spring_old_v = spring_old_v;
   c.spring_energy_old = spring_energy_old;
   c.damping_old_v = td_old_v;
-  // release_contact's booking, should the pair be apart
+  // what releasing the contact books, should the pair be apart
   c.release_damping = 0.5 * nd_old * delta_dot * dt - 0.5 * td_old_v * dt;
   c.release_stiffness = -0.5 * spring_old_v * dt + spring_energy_old;
   for (int a = 0; a < D; ++a) xi[a] -= xin * n[a];
@@ -278,14 +202,13 @@ template <int D>
   }
 }
 
-/// The third part of the contact law of one pair, from pair_lane_spring's results: the
-/// Coulomb cut-back, as the factors pair_lane_friction applies (gross slip cuts the spring
-/// back; in stick spring + dashpot is capped). Its own vector loop: the chain of a square
-/// root and a division, which the rest of the law then does not wait for.
+/// The third stage: the Coulomb cut-back, as the factors pair_lane_friction applies (gross
+/// slip cuts the spring back; in stick spring + dashpot is capped). Its own vector loop: the
+/// chain of a square root and a division, which the rest of the law then does not wait for.
 template <int D>
-[[gnu::always_inline]] inline void pair_lane_cutback(PairLane<D>& c, const PairChunkParams& pp) {
-  const double s_t = pp.g8 * c.a_c, gamma_t = pp.c_t * c.sqrt_am;
-  const double f_max = pp.friction * c.f_n, f_max2 = f_max * f_max;
+[[gnu::always_inline]] inline void pair_lane_cutback(PairLane<D>& c, const PairConstants& q) {
+  const double s_t = c.s_t, gamma_t = c.gamma_t;
+  const double f_max = q.friction * c.f_n, f_max2 = f_max * f_max;
   double fs2 = 0.0, ft2 = 0.0;
   for (int a = 0; a < D; ++a) {
     const double fs = -s_t * c.xi[a];
@@ -302,10 +225,10 @@ template <int D>
   c.scale = std::min(1.0, f_max / std::sqrt(std::max(len2_cut, kTiny)));
 }
 
-/// The last part of the contact law of one pair: pair_lane_cutback's factors applied, the
-/// forces, the new history and the energies of the step [s].
+/// The last stage: pair_lane_cutback's factors applied, the forces, the new history and the
+/// energies of the step [s].
 template <int D>
-[[gnu::always_inline]] inline void pair_lane_friction(PairLane<D>& c, const PairChunkParams& pp,
+[[gnu::always_inline]] inline void pair_lane_friction(PairLane<D>& c, const PairConstants& q,
                                                       double dt) {
   double xi[D], v_t[D], n[D];
   for (int a = 0; a < D; ++a) {
@@ -313,7 +236,7 @@ template <int D>
     v_t[a] = c.v_t[a];
     n[a] = c.n[a];
   }
-  const double s_t = pp.g8 * c.a_c, gamma_t = pp.c_t * c.sqrt_am;
+  const double s_t = c.s_t, gamma_t = c.gamma_t;
   const double f_n = c.f_n;
   double fs[D], ft[D];
   for (int a = 0; a < D; ++a) {
@@ -355,22 +278,31 @@ template <int D>
   }
   c.stiffness = s_t;
   c.normal_damping = c.f_nd;
-  c.conductance = pp.conductance_factor * c.a_c;
-  c.elastic = 0.4 * c.f_elastic * c.delta + spring_energy;
+  c.conductance = q.conductance_factor * c.a_c;
+  c.elastic = c.e_normal + spring_energy;
   c.slip_heat = slide * spring_excess;
   c.stiffness_work = stick * spring_excess;
   c.damping_work = damping;
 }
 
-/// The contact law of one pair: pair_lane_geometry, pair_lane_spring, pair_lane_cutback,
-/// pair_lane_friction.
-template <int D, bool kWall = false>
-[[gnu::always_inline]] inline void evaluate_pair_lane(PairLane<D>& c, const PairChunkParams& pp,
-                                                      double dt) {
+/// The contact law of one contact whose geometry (n, delta, R*, m*) is set: the law's
+/// contact radius, then the three stages.
+template <class Law, int D>
+[[gnu::always_inline]] inline void evaluate_lane_geometry_set(PairLane<D>& c,
+                                                              const PairConstants& q, double dt) {
+  Law::contact_radius(c, q);
+  pair_lane_spring<Law, D>(c, q, dt);
+  pair_lane_cutback<D>(c, q);
+  pair_lane_friction<D>(c, q, dt);
+}
+
+/// The contact law of one contact from its inputs and history: every stage in a row. The
+/// scalar reference path; the vector loops run the same stages.
+template <class Law, int D, bool kWall = false>
+[[gnu::always_inline]] inline void evaluate_lane(PairLane<D>& c, const PairConstants& q,
+                                                 double dt) {
   pair_lane_geometry<D, kWall>(c);
-  pair_lane_spring<D>(c, pp, dt);
-  pair_lane_cutback<D>(c, pp);
-  pair_lane_friction<D>(c, pp, dt);
+  evaluate_lane_geometry_set<Law, D>(c, q, dt);
 }
 
 /// The list's arrays that the vector loop reads and writes, for one force evaluation.
@@ -382,12 +314,14 @@ struct PairSlots {
   const PairParticle<D>* particle;  // the packed records
   const std::uint8_t* flags;        // ParticleFlag bits
   const int* material;              // material ids
-  const PairChunkParams* table;     // per material pair (a * n_mat + b)
+  const PairConstants* table;       // per material pair (a * n_mat + b)
   int n_mat;
   double* xi[D];  // history columns
   double* td[D];
   double* st;
   double* nd;
+  double* law[kLawHistory];
+  double* conductance;  // the slots' conductances of this evaluation [W/K]
 
   /// Points the history columns at those of `columns`.
   void use_history(ContactHistoryColumns<D>& columns) {
@@ -397,35 +331,44 @@ struct PairSlots {
     }
     st = columns.stiffness();
     nd = columns.normal_damping();
+    for (int c = 0; c < kLawHistory; ++c) law[c] = columns.law(c);
+    conductance = columns.conductance();
   }
 };
 
-/// The contact law on every slot [k0, k0 + count) of the slots' history columns, inputs from
-/// the block, results into it, in four vector loops (simulation_pairs.cpp; the walls'
-/// kernel with kWall: partner j is a wall, R* = R_i, r_j = 0, and it sets the touching flags
-/// itself). The arrays are copied into locals first: loads through a shared frame inside
-/// the loop would keep GCC from vectorising it. A pair that is apart runs the same
-/// arithmetic on finite values (its contact radius is 0), so the last loop selects its
-/// results by multiplying with the 0/1 touching flag: written as `touch ? x : 0.0`, GCC 12
-/// stores x under a mask and then reloads and rewrites each column, and the reload waits for
-/// the masked store (no store-to-load forwarding): 27 % of the law's time in 3D.
-template <int D, bool kPerPair, bool kWall = false>
+/// Law `Law` on every slot [k0, k0 + count) of the slots' history columns, inputs from the
+/// block, results into it, in four vector loops (simulation_pairs.cpp; the walls' kernel
+/// with kWall: partner j is a wall, R* = R_i, r_j = 0, and it sets the touching flags
+/// itself). heat: the routing table (the share of each cause that becomes heat). The arrays
+/// are copied into locals first: loads through a shared frame inside the loop would keep GCC
+/// from vectorising it. A pair that is apart runs the same arithmetic on finite values (its
+/// contact radius is 0), so its results are selected by multiplying with the 0/1 touching
+/// flag: written as `touch ? x : 0.0`, GCC 12 stores x under a mask and then reloads and
+/// rewrites each column, and the reload waits for the masked store (no store-to-load
+/// forwarding): 27 % of the law's time in 3D.
+template <class Law, int D, bool kPerPair, bool kWall = false>
 void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
-                    const PairChunkParams& uniform, double fh, double dh, double dt,
+                    const PairConstants& uniform, const HeatRouting& heat, double dt,
                     PairBlock<D>& blk) {
   constexpr int S = kSpinComponents<D>;
+  constexpr int H = Law::kHistory, C = Law::kConstants;
   double* __restrict h_xi[D];
   double* __restrict h_td[D];
   for (int a = 0; a < D; ++a) {
     h_xi[a] = slots.xi[a] + k0;
     h_td[a] = slots.td[a] + k0;
   }
+  double* __restrict h_law[kLawHistory > 0 ? kLawHistory : 1];
+  for (int h = 0; h < H; ++h) h_law[h] = slots.law[h] + k0;
   double* __restrict h_st = slots.st + k0;
   double* __restrict h_nd = slots.nd + k0;
-  const PairChunkParams cp = uniform;
-  // Four loops: the geometry (three square roots and a division in one chain), the normal
-  // force and the spring, the Coulomb cut-back (a square root and a division), the rest.
-  // Each loop is short enough for the core to overlap several vectors' latencies.
+  double* __restrict h_g = slots.conductance + k0;
+  const PairConstants cp = uniform;
+  const double fh = heat.slip, dh = heat.damping, ph = heat.plastic;
+  // Four loops: the geometry and the law's contact radius (three square roots and a
+  // division in one chain), the law's normal force and the spring, the Coulomb cut-back (a
+  // square root and a division), the rest. Each loop is short enough for the core to overlap
+  // several vectors' latencies.
 #pragma omp simd
   for (int l = 0; l < count; ++l) {
     PairLane<D> c;
@@ -434,7 +377,11 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     c.r_j = blk.r_j[l];
     c.m_num = blk.m_num[l];
     c.m_den = blk.m_den[l];
+    for (int h = 0; h < H; ++h) c.law_history[h] = h_law[h][l];
     pair_lane_geometry<D, kWall>(c);
+    PairConstants q = cp;
+    if constexpr (kPerPair) q = blk.template params<C>(l);
+    Law::contact_radius(c, q);
     if constexpr (!kWall) {  // (the walls' kernel passes touching candidates only)
       const double r_sum = c.r_i + c.r_j;
       blk.touching[l] = c.dist2 < r_sum * r_sum ? 1.0 : 0.0;
@@ -442,7 +389,7 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     for (int a = 0; a < D; ++a) blk.n[a][l] = c.n[a];
     blk.delta[l] = c.delta;
     blk.a_c[l] = c.a_c;
-    blk.sqrt_am[l] = c.sqrt_am;
+    blk.aux[l] = c.aux;
   }
   // (no simd reduction clause: GCC 12 then leaves the loop scalar; the scatter sums)
 #pragma omp simd
@@ -455,14 +402,17 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
       c.tangential_damping[a] = h_td[a][l];
     }
     for (int s = 0; s < S; ++s) c.w_lever[s] = blk.w_lever[s][l];
+    for (int h = 0; h < H; ++h) c.law_history[h] = h_law[h][l];
     c.delta = blk.delta[l];
     c.a_c = blk.a_c[l];
-    c.sqrt_am = blk.sqrt_am[l];
+    c.aux = blk.aux[l];
     c.stiffness = h_st[l];
     c.normal_damping = h_nd[l];
-    PairChunkParams q = cp;
-    if constexpr (kPerPair) q = blk.params(l);
-    pair_lane_spring<D>(c, q, dt);
+    PairConstants q = cp;
+    if constexpr (kPerPair) q = blk.template params<C>(l);
+    pair_lane_spring<Law, D>(c, q, dt);
+    const double on = blk.touching[l];
+    for (int h = 0; h < H; ++h) h_law[h][l] = on * c.law_history[h];  // (apart: none)
     for (int a = 0; a < D; ++a) {
       h_xi[a][l] = c.xi[a];  // stretched; the last loop cuts it back
       blk.v_t[a][l] = c.v_t[a];
@@ -470,6 +420,10 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     blk.f_n[l] = c.f_n;
     blk.f_elastic[l] = c.f_elastic;
     blk.f_nd[l] = c.f_nd;
+    blk.s_t[l] = c.s_t;
+    blk.gamma_t[l] = c.gamma_t;
+    blk.e_normal[l] = c.e_normal;
+    blk.plastic[l] = on * c.plastic;
     blk.damping_normal[l] = c.damping_normal;
     blk.spring_old_v[l] = c.spring_old_v;
     blk.spring_energy_old[l] = c.spring_energy_old;
@@ -484,11 +438,11 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
       c.xi[a] = h_xi[a][l];
       c.v_t[a] = blk.v_t[a][l];
     }
-    c.a_c = blk.a_c[l];
-    c.sqrt_am = blk.sqrt_am[l];
+    c.s_t = blk.s_t[l];
+    c.gamma_t = blk.gamma_t[l];
     c.f_n = blk.f_n[l];
-    PairChunkParams q = cp;
-    if constexpr (kPerPair) q = blk.params(l);
+    PairConstants q = cp;
+    if constexpr (kPerPair) q = blk.template params<C>(l);
     pair_lane_cutback<D>(c, q);
     blk.slide[l] = c.slide;
     blk.scale[l] = c.scale;
@@ -507,7 +461,9 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     const double on = blk.touching[l], off = 1.0 - on;  // 1 or 0
     c.delta = blk.delta[l];
     c.a_c = blk.a_c[l];
-    c.sqrt_am = blk.sqrt_am[l];
+    c.s_t = blk.s_t[l];
+    c.gamma_t = blk.gamma_t[l];
+    c.e_normal = blk.e_normal[l];
     c.f_n = blk.f_n[l];
     c.f_elastic = blk.f_elastic[l];
     c.f_nd = blk.f_nd[l];
@@ -517,8 +473,8 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     c.damping_old_v = blk.damping_old_v[l];
     c.release_damping = blk.release_damping[l];
     c.release_stiffness = blk.release_stiffness[l];
-    PairChunkParams q = cp;
-    if constexpr (kPerPair) q = blk.params(l);
+    PairConstants q = cp;
+    if constexpr (kPerPair) q = blk.template params<C>(l);
     pair_lane_friction<D>(c, q, dt);
     const double share_i = q.heat_share_i;
     const double r_min = kWall || r_i < r_j ? r_i : r_j;
@@ -536,14 +492,15 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
       blk.torque_i[s][l] = on * r_i * c.lever[s];
       blk.torque_j[s][l] = on * r_j * c.lever[s];
     }
-    const double g = on * c.conductance;  // (not stored: it follows from h_st)
+    const double g = on * c.conductance;
+    h_g[l] = g;
     blk.conductance[l] = g;
     blk.heat_flow[l] = g * blk.temperature_drop[l];
     const double slip = on * c.slip_heat;
     const double damp = on * c.damping_work + off * c.release_damping;
-    const double heat = fh * slip + dh * damp;
-    blk.heat_i[l] = share_i * heat;
-    blk.heat_j[l] = (1.0 - share_i) * heat;
+    const double heat_made = fh * slip + dh * damp + ph * blk.plastic[l];
+    blk.heat_i[l] = share_i * heat_made;
+    blk.heat_j[l] = (1.0 - share_i) * heat_made;
     blk.elastic[l] = on * c.elastic;
     blk.friction[l] = slip;
     blk.damping[l] = damp;

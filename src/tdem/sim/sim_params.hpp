@@ -1,11 +1,11 @@
 #pragma once
 // Run-wide switches and constants of a simulation.
-#include "tdem/contact/hertz_mindlin.hpp"
+#include "tdem/contact/contact_law.hpp"
 #include "tdem/core/vec.hpp"
 
 namespace tdem {
 
-/// Mass model of 2D disks (MODEL.md §2).
+/// Mass model of 2D disks (docs/MODEL.md §2).
 enum class MassModel2D {
   sphere,   ///< a monolayer of spheres: m = 4/3 pi R^3 rho, I = 2/5 m R^2
   cylinder  ///< disks of thickness t: m = pi R^2 t rho, I = m R^2 / 2
@@ -21,6 +21,8 @@ struct SimParams {
   ContactOptions contact;
   bool frictional_heat = true;  ///< slip (and rolling) dissipation becomes heat
   bool damping_heat = false;    ///< viscous damping dissipation becomes heat
+  /// share of the contact laws' plastic work that becomes heat [-]; the rest is cold work
+  double plastic_heat_fraction = 1.0;
   bool thermal = true;          ///< integrate temperatures
   bool thermal_expansion = false;
   double reference_temperature = 300.0;  ///< T_ref of the reference radii [K]
@@ -33,9 +35,14 @@ struct SimParams {
   /// but one thread for small systems. 1 = the serial reference path. Results of different
   /// thread counts agree to round-off; a given count is reproducible run to run.
   int threads = 0;
-  /// Contacts through the scalar loop over evaluate_contact even without rolling resistance:
+  /// Contacts through the scalar loop over evaluate_lane even without rolling resistance:
   /// the reference the vectorised pair kernel is tested against (slower; tests only).
   bool reference_pair_kernel = false;
+
+  /// The routing table: the share of each cause of dissipation that becomes heat.
+  HeatRouting heat_routing() const {
+    return {frictional_heat ? 1.0 : 0.0, damping_heat ? 1.0 : 0.0, 0.0, plastic_heat_fraction};
+  }
 };
 
 }  // namespace tdem

@@ -10,7 +10,7 @@
 #include <string>
 #include <utility>
 
-#include "tdem/contact/hertz_mindlin.hpp"
+#include "tdem/contact/contact_laws.hpp"
 #include "tdem/core/error.hpp"
 
 namespace tdem {
@@ -284,10 +284,10 @@ double Simulation<D>::thermal_step_limit() const {
   sum.assign(n, 0.0);
   const auto& offsets = m_list.offsets();
   const auto& partners = m_list.partners();
-  const SlotConductance h = slot_conductance();
+  const double* h = slot_conductance();  // per slot [W/K]
   for (std::size_t i = 0; i < n && i + 1 < offsets.size(); ++i)
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const double h_k = h(i, partners[k], k);
+      const double h_k = h[k];
       sum[i] += h_k;
       sum[partners[k]] += h_k;
     }
@@ -391,11 +391,27 @@ bool Simulation<D>::compute_forces(double dt_history, bool kick, double thermal_
 }
 
 template <int D>
+void Simulation<D>::book_dissipation(double friction, double damping, double stiffness,
+                                     double plastic) {
+  // the routing table: each cause's share that became heat to its heat breakdown (the heat
+  // itself is in the particles and walls already), the rest to its own account
+  const HeatRouting r = params.heat_routing();
+  m_friction_heat += r.slip * friction;
+  m_dissipated += (1.0 - r.slip) * friction;
+  m_damping_heat += r.damping * damping;
+  m_dissipated += (1.0 - r.damping) * damping;
+  m_dissipated += stiffness;  // (never heat: r.stiffness = 0)
+  m_mindlin_work += stiffness;
+  m_plastic_heat += r.plastic * plastic;
+  m_cold_work += (1.0 - r.plastic) * plastic;
+}
+
+template <int D>
 bool Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double thermal_dt) {
   auto& p = particles;
   // the tallies first: the largest conductance decides whether the thermal step of
   // thermal_dt can be made in this pass (one sub-step within the stability bound)
-  double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
+  double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0, plastic = 0.0;
   m_conductance_max = 0.0;
   auto add_tally = [&](const Tally& tl) {
     m_conductance_max = std::max(m_conductance_max, tl.max_conductance);
@@ -403,20 +419,12 @@ bool Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double t
     friction += tl.friction;
     damping += tl.damping;
     stiffness += tl.stiffness;
+    plastic += tl.plastic;
   };
   for (const Tally& tl : m_tally) add_tally(tl);
   for (std::size_t t = 0; t < m_wall_tally.size(); ++t) add_tally(m_wall_tally[t]);
   m_elastic = elastic;
-  if (params.frictional_heat)
-    m_friction_heat += friction;
-  else
-    m_dissipated += friction;
-  if (params.damping_heat)
-    m_damping_heat += damping;
-  else
-    m_dissipated += damping;
-  m_dissipated += stiffness;
-  m_mindlin_work += stiffness;
+  book_dissipation(friction, damping, stiffness, plastic);
   const double h = thermal_dt > 0.0 && thermal_dt <= thermal_step_bound() ? thermal_dt : 0.0;
   if (h > 0.0) exchange_wall_heat(h);  // (from the temperatures before the update)
   double to_thermostats = 0.0;
@@ -552,32 +560,17 @@ void Simulation<D>::update_temperatures(double dt_thermal) {
 }
 
 template <int D>
-typename Simulation<D>::SlotConductance Simulation<D>::slot_conductance() const {
-  const int n_mat = materials.size();
-  SlotConductance h{m_list.history().stiffness(), particles.material.data(), {}, n_mat};
-  if (m_list.pairs() == 0) return h;  // nothing to read (and before setup, no pair table)
-  h.ratio.resize(static_cast<std::size_t>(n_mat) * n_mat);
-  for (int a = 0; a < n_mat; ++a)
-    for (int b = 0; b < n_mat; ++b) {
-      // (from the materials, not m_pair_table: after a restore no evaluation has filled it)
-      const PairChunkParams q = pair_constants(a, b);
-      h.ratio[a * n_mat + b] = q.g8 > 0.0 ? q.conductance_factor / q.g8 : 0.0;
-    }
-  return h;
-}
-
-template <int D>
 void Simulation<D>::conduction_rates_from_graph() {
   auto& p = particles;
   const std::size_t n = p.size();
   const auto& offsets = m_list.offsets();
   const auto& partners = m_list.partners();
-  const SlotConductance conductance = slot_conductance();
+  const double* conductance = slot_conductance();  // per slot [W/K]
   std::fill(p.heat_rate.begin(), p.heat_rate.end(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       const std::uint32_t j = partners[k];
-      const double q = conductance(i, j, k) * (p.temperature[i] - p.temperature[j]);
+      const double q = conductance[k] * (p.temperature[i] - p.temperature[j]);
       p.heat_rate[i] -= q;
       p.heat_rate[j] += q;
     }
@@ -611,7 +604,7 @@ ConductanceGraph Simulation<D>::conductance_graph() const {
   const std::size_t n = p.size();
   const auto& offsets = m_list.offsets();
   const auto& partners = m_list.partners();
-  const SlotConductance h = slot_conductance();
+  const double* h = slot_conductance();  // per slot [W/K]
   ConductanceGraph g;
   g.heat_capacity = p.heat_capacity;
   g.boundary_conductance.assign(n, 0.0);
@@ -623,7 +616,7 @@ ConductanceGraph Simulation<D>::conductance_graph() const {
   std::vector<std::uint32_t> degree(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-      if (h(i, partners[k], k) > 0.0) {
+      if (h[k] > 0.0) {
         ++degree[i];
         ++degree[partners[k]];
       }
@@ -635,7 +628,7 @@ ConductanceGraph Simulation<D>::conductance_graph() const {
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
       const std::uint32_t j = partners[k];
-      const double h_k = h(i, j, k);
+      const double h_k = h[k];
       if (h_k <= 0.0) continue;
       g.neighbors[fill[i]] = j;
       g.conductance[fill[i]++] = h_k;
@@ -686,6 +679,8 @@ EnergyLedger Simulation<D>::ledger() const {
   e.friction_heat = m_friction_heat;
   e.damping_heat = m_damping_heat;
   e.mindlin_work = m_mindlin_work;
+  e.plastic_heat = m_plastic_heat;
+  e.cold_work = m_cold_work;
   return e;
 }
 

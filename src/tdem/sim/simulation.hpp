@@ -1,10 +1,12 @@
 #pragma once
 // Simulation<D>: particles, materials, walls, the neighbour list and the per-step path of a
-// coupled thermo-mechanical stage (velocity Verlet, MODEL.md §3–4).
+// coupled thermo-mechanical stage (velocity Verlet, docs/MODEL.md §3–4).
+#include <algorithm>
 #include <limits>
 #include <vector>
 
 #include "tdem/neighbor/neighbor_list.hpp"
+#include "tdem/sim/contact_booking.hpp"
 #include "tdem/sim/energy_ledger.hpp"
 #include "tdem/sim/pair_chunk.hpp"
 #include "tdem/sim/part_queues.hpp"
@@ -129,7 +131,8 @@ class Simulation {
        m_any_fixed_motion, m_single_material, m_wall_history, m_wall_conductance, m_wall_flux,
        m_wall_force_old, m_conductance_max, m_t0, m_datum, m_time, m_steps, m_thermal_substeps,
        m_initial_energy, m_dissipated, m_friction_heat, m_damping_heat, m_mindlin_work,
-       m_external_wall_heat, m_heat_thermostats, m_elastic, m_stats);
+       m_plastic_heat, m_cold_work, m_external_wall_heat, m_heat_thermostats, m_elastic,
+       m_stats);
     m_split_builds = -1;     // the thread split follows the restored list
     m_capacity_builds = -1;  // and so does the thermal limit's bound
     m_limit_evaluation = -1;
@@ -142,6 +145,9 @@ class Simulation {
   /// makes it. Returns whether it did.
   bool compute_forces(double dt_history, bool kick = false, double thermal_dt = 0.0);
   void pair_kernel(double dt_history);  // simulation_pairs.cpp
+  /// Books one evaluation's dissipation by cause [J] through the routing table
+  /// (SimParams::heat_routing): the share that became heat, and the rest.
+  void book_dissipation(double friction, double damping, double stiffness, double plastic);
   /// The pair kernel's records of every particle (m_hot), any_fixed, single_material and
   /// whether the list needs a rebuild; with dt > 0 the step's first half-kick and drift in
   /// the same pass.
@@ -182,13 +188,20 @@ class Simulation {
       }
     return false;
   }
-  /// No rolling resistance: the vectorised contact law over chunks of list slots, reading and
-  /// writing the history columns in place (kPerPair: several materials, constants per pair;
-  /// kAnyFixed: some particles are held; single_material: the one material otherwise).
-  template <bool kPerPair, bool kAnyFixed>
+  /// One law for every pair, no rolling resistance: the vectorised contact law over chunks of
+  /// list slots, reading and writing the history columns in place (kPerPair: several
+  /// materials, constants per pair; kAnyFixed: some particles are held; single_material: the
+  /// one material otherwise).
+  template <class Law, bool kPerPair, bool kAnyFixed>
   void pair_kernel_chunked(double dt_history, int single_material);
-  /// Any case: the fused scalar loop over evaluate_contact (single_material < 0: several).
-  void pair_kernel_reference(double dt_history, bool any_fixed, int single_material);
+  /// Any case: the fused scalar loop over evaluate_lane, each pair with its own law.
+  void pair_kernel_reference(double dt_history, bool any_fixed);
+  /// Whether the contacts take the reference kernels (rolling resistance, several laws, or
+  /// params.reference_pair_kernel).
+  bool reference_kernels() const {
+    return params.contact.rolling_resistance || params.reference_pair_kernel ||
+           materials.single_law() < 0;
+  }
   /// The walls' part of a force evaluation (simulation_walls.cpp): prepare_walls before the
   /// pair kernel's parallel region, walls_of_thread(t) by each thread in it before its
   /// parts (on every wall, the candidate slots of thread t's particles), finish_walls
@@ -204,9 +217,10 @@ class Simulation {
     double heat = 0.0;       // [J]
     double max_ratio = 0.0;  // largest overlap / R
   };
-  /// Contact area of a particle of radius r with a wall at overlap delta [m^2] (2D: times
-  /// the disk's thickness) for heat-flux walls.
-  double wall_contact_area(double r, double delta) const;
+  /// Contact area of a wall contact of a particle of radius r [m] with contact radius a_c
+  /// [m] (the law's) [m^2], for heat-flux walls: pi a^2 in 3D, 2 a t in 2D (t the disk's
+  /// thickness, or 2 r for the sphere mass model).
+  double wall_contact_area(double r, double a_c) const;
   void update_temperatures(double dt_thermal);
   /// Per-wall candidate lists: every particle that may touch the wall before the next
   /// neighbour-list rebuild (clearance < R + skin), plus any with open wall history. The
@@ -227,50 +241,15 @@ class Simulation {
   /// and the heat-flux walls' input, from the particles' current temperatures.
   void exchange_wall_heat(double h);
   void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
-  /// The conductances of the list's slots in the last force evaluation [W/K] (0 apart).
-  /// H = 2 k a' and s_t = 8 G* a are both proportional to the contact radius, so the list
-  /// keeps only s_t (one history column less for the pair kernel to stream) and a slot's
-  /// H is (H / s_t) s_t, that ratio taken per material pair.
-  struct SlotConductance {
-    const double* stiffness;    // the list's s_t column [N/m]
-    const int* material;        // per particle
-    std::vector<double> ratio;  // H / s_t per material pair (a * n_mat + b) [W/K / (N/m)]
-    int n_mat;
-    /// Slot k of row i, partner j.
-    double operator()(std::size_t i, std::size_t j, std::size_t k) const {
-      return ratio[material[i] * n_mat + material[j]] * stiffness[k];
-    }
-  };
-  SlotConductance slot_conductance() const;
-  /// The vector kernels' constants of material pair (a, b).
-  PairChunkParams pair_constants(int a, int b) const {
-    return PairChunkParams::of(materials.pair(a, b), params.contact);
+  /// The conductances of the list's slots in the last force evaluation [W/K] (0 apart):
+  /// the list's conductance column, which the kernels write.
+  const double* slot_conductance() const { return m_list.history().conductance(); }
+  /// The kernels' constants of material pair (a, b).
+  PairConstants pair_constants(int a, int b) const {
+    return PairConstants::of(materials.pair(a, b), params.contact);
   }
 
   using Hot = PairParticle<D>;
-  /// The kinematics of pair (i, j) from their records, with unit normal n = d / |d|,
-  /// d = x_j - x_i [m]: what release_contact needs of a pair that has just come apart.
-  static ContactInput<D> pair_kinematics(const Hot& hi, const Hot& hj, const Vec<D>& n) {
-    ContactInput<D> in;
-    in.n = n;
-    in.r_i = hi.r;
-    in.r_j = hj.r;
-    in.v_rel = hi.v - hj.v;
-    in.w_i = hi.w;
-    in.w_j = hj.w;
-    return in;
-  }
-  /// The same for particle i against wall w (a partner of radius 0 moving with the wall).
-  static ContactInput<D> wall_kinematics(const Hot& hi, const Wall<D>& w, const Vec<D>& n) {
-    ContactInput<D> in;
-    in.n = n;
-    in.r_i = hi.r;
-    in.r_j = 0.0;
-    in.v_rel = hi.v - w.velocity;
-    in.w_i = hi.w;
-    in.w_j = Spin<D>{};
-    return in;
-  }
   /// What a force evaluation adds to a particle (one buffer per part and per wall).
   struct alignas(64) Acc {  // (one cache line: 8 doubles in 3D, 5 and padding in 2D)
     Vec<D> f;
@@ -289,23 +268,38 @@ class Simulation {
   Acc* thread_accumulators(int part);
   /// Per-part sums of one force evaluation (padded against false sharing).
   struct alignas(64) Tally {
-    double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;
+    double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0, plastic = 0.0;
     double max_overlap_ratio = 0.0;
     double max_conductance = 0.0;  // [W/K]
     long contacts = 0;
+    /// A contact's energies and conductance (the reference kernels).
+    void add(const ContactBooking<D>& b) {
+      elastic += b.elastic;
+      friction += b.friction;
+      damping += b.damping;
+      stiffness += b.stiffness;
+      plastic += b.plastic;
+      max_conductance = std::max(max_conductance, b.conductance);
+    }
   };
-  /// Releases the open contact of particle i (candidate slot s) with wall k (unit normal n):
-  /// books its damping and stiffness work and the heat.
-  void wall_release(std::size_t k, std::uint32_t s, std::uint32_t i, const Vec<D>& n, double dt,
-                    Acc& a, Tally& tl, double& wall_heat);
-  /// One touching contact of particle i (candidate slot s) with wall k (in: overlap and
-  /// normal) through evaluate_contact, into a, tl and the thread's partial wp of the wall
-  /// (the reference kernel, and the vector kernel for a centre on or beyond the wall
-  /// surface).
-  void wall_contact_scalar(std::size_t k, std::uint32_t s, std::uint32_t i, ContactInput<D> in,
-                           double dt, Acc& a, Tally& tl, WallPartial& wp, double& wall_heat);
-  /// Wall k's candidate slots [s_begin, s_end) on thread t: the vector law (no rolling
-  /// resistance), or the scalar loop over evaluate_contact.
+  /// The rolling input's effective inertia of pair (i, j) [kg m^2] (a held particle acts as
+  /// infinitely heavy; two held: 0).
+  double rolling_inertia(std::uint32_t i, std::uint32_t j, bool held_i, bool held_j) const {
+    const double ii = particles.inertia[i], ij = particles.inertia[j];
+    if (held_i && held_j) return 0.0;
+    if (held_i) return ij;
+    if (held_j) return ii;
+    return ii * ij / (ii + ij);
+  }
+  /// One contact of particle i (candidate slot s) with wall k at overlap delta and unit
+  /// normal n through evaluate_lane, or its release when touching is false, into a, tl and
+  /// the thread's partial wp of the wall (the reference kernel, and the vector kernel for a
+  /// contact that has just opened or whose centre is on or beyond the wall surface).
+  void wall_contact_scalar(std::size_t k, std::uint32_t s, std::uint32_t i, bool touching,
+                           double delta, const Vec<D>& n, double dt, Acc& a, Tally& tl,
+                           WallPartial& wp, double& wall_heat);
+  /// Wall k's candidate slots [s_begin, s_end) on thread t through law Law's vector kernel.
+  template <class Law>
   void wall_slots_chunked(std::size_t k, int t, std::uint32_t s_begin, std::uint32_t s_end,
                           double dt_history, Acc* acc, Tally& tl, WallPartial& wp);
   void wall_slots_reference(std::size_t k, std::uint32_t s_begin, std::uint32_t s_end,
@@ -344,7 +338,7 @@ class Simulation {
     std::uint32_t slot[kPairChunk];
   };
   PerThread<WallScratch> m_wall_scratch;      // per thread
-  std::vector<PairChunkParams> m_pair_table;  // per material pair (a * n + b)
+  std::vector<PairConstants> m_pair_table;    // per material pair (a * n + b)
   std::vector<std::uint32_t> m_row_split;     // rows of part t: [split[t], split[t+1])
   std::vector<std::uint32_t> m_thread_split;  // particles of thread t (thread_split)
   std::vector<double> m_slice_heat;           // per slice of the reduction: heat to thermostats [J]
@@ -391,6 +385,8 @@ class Simulation {
   double m_friction_heat = 0.0;
   double m_damping_heat = 0.0;
   double m_mindlin_work = 0.0;
+  double m_plastic_heat = 0.0;  // plastic work turned into heat [J]
+  double m_cold_work = 0.0;     // plastic work stored as cold work [J]
   double m_external_wall_heat = 0.0;  // wall heat booked by relaxation stages [J]
   double m_heat_thermostats = 0.0;
   double m_elastic = 0.0;  // stored contact energy at the last force evaluation [J]

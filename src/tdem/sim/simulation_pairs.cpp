@@ -14,11 +14,13 @@
 // thread's particles (thread_split) are split into Simulation::kPartsPerThread parts; in the
 // one parallel region each thread first runs its own wall slots (walls_of_thread), then its
 // own parts, then takes the last ones left of another's (PartQueues); the records pass and
-// the reduction follow who ran which part (next_thread_rows). Rolling resistance
-// (or SimParams::reference_pair_kernel) takes the fused scalar loop over evaluate_contact
-// (pair_kernel_reference), the reference the vectorised paths are tested against
-// (tests/unit/test_pair_kernel.cpp, tests/unit/test_threading.cpp,
-// tests/unit/test_pair_kernel_2d.cpp).
+// the reduction follow who ran which part (next_thread_rows). The kernel is compiled for
+// every registered contact law (src/tdem/contact/contact_laws.hpp) and takes the law of the
+// run's pairs. Rolling resistance, pairs of several laws (or
+// SimParams::reference_pair_kernel) take the fused scalar loop over evaluate_lane
+// (pair_kernel_reference: the same law stages, one contact at a time), the reference the
+// vectorised paths are tested against (tests/unit/test_pair_kernel.cpp,
+// tests/unit/test_threading.cpp, tests/unit/test_pair_kernel_2d.cpp).
 #include <omp.h>
 #if defined(__AVX512F__)
 #include <immintrin.h>
@@ -30,7 +32,9 @@
 #include <algorithm>
 #include <limits>
 
-#include "tdem/contact/hertz_mindlin.hpp"
+#include "tdem/contact/contact_laws.hpp"
+#include "tdem/contact/rolling_resistance.hpp"
+#include "tdem/sim/contact_booking.hpp"
 #include "tdem/sim/pair_chunk.hpp"
 #include "tdem/sim/simulation.hpp"
 
@@ -87,7 +91,7 @@ inline void prefetch_partners(const std::uint32_t* partner, const PairParticle<D
 /// each slot, from their records into the block's input columns, scalar (with held
 /// particles, or without AVX-512; gather_slots_vector otherwise). Walks the rows the slots
 /// belong to, so that particle i is read once per row.
-template <int D, bool kPerPair, bool kAnyFixed>
+template <int D, int C, bool kPerPair, bool kAnyFixed>
 void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBlock<D>& block) {
   constexpr int S = kSpinComponents<D>;
   // restrict: the block's stores do not alias the records, so loads need not wait for them
@@ -97,14 +101,14 @@ void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBl
   const PairParticle<D>* __restrict hot = slots.particle;
   const std::uint8_t* __restrict flags = slots.flags;
   const int* __restrict material = slots.material;
-  const PairChunkParams* __restrict table = slots.table;
+  const PairConstants* __restrict table = slots.table;
   const int n_mat = slots.n_mat;
   const std::uint32_t k_end = k0 + count;
   for (std::uint32_t i = slots.row[k0], k = k0; k < k_end; ++i) {
     const std::uint32_t row_end = std::min(offsets[i + 1], k_end);
     const PairParticle<D> hi = hot[i];
     const bool held_i = kAnyFixed && (flags[i] & kFixedMotion);
-    const PairChunkParams* row_table = table + (kPerPair ? material[i] * n_mat : 0);
+    const PairConstants* row_table = table + (kPerPair ? material[i] * n_mat : 0);
     for (; k < row_end; ++k) {
       const int l = static_cast<int>(k - k0);
       const std::uint32_t j = partners[k];
@@ -131,7 +135,7 @@ void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBl
         blk->m_den[l] = hi.mass + hj.mass;
       }
       blk->temperature_drop[l] = hi.temperature - hj.temperature;
-      if constexpr (kPerPair) blk->set_params(l, row_table[material[j]]);
+      if constexpr (kPerPair) blk->template set_params<C>(l, row_table[material[j]]);
     }
   }
 }
@@ -141,7 +145,7 @@ void gather_slots(const PairSlots<D>& slots, std::uint32_t k0, int count, PairBl
 /// particles i and j are loaded whole (2D: one vector, x R v T w m; 3D: x R v T as one
 /// vector, spin and mass as half of one), transposed into fields over the slots, and
 /// combined with vector arithmetic; the block's input columns are written 8 slots per store.
-template <int D, bool kPerPair>
+template <int D, int C, bool kPerPair>
 void gather_slots_vector(const PairSlots<D>& slots, std::uint32_t k0, int count,
                          PairBlock<D>& block) {
   constexpr int kFields = D == 3 ? 12 : 8;  // doubles per record
@@ -211,7 +215,8 @@ void gather_slots_vector(const PairSlots<D>& slots, std::uint32_t k0, int count,
     const int n_mat = slots.n_mat;
     for (int l = 0; l < count; ++l) {
       const std::uint32_t k = k0 + static_cast<std::uint32_t>(l);
-      blk->set_params(l, slots.table[material[pair_row[k]] * n_mat + material[partners[k]]]);
+      blk->template set_params<C>(
+          l, slots.table[material[pair_row[k]] * n_mat + material[partners[k]]]);
     }
   }
 }
@@ -219,7 +224,7 @@ void gather_slots_vector(const PairSlots<D>& slots, std::uint32_t k0, int count,
 
 /// A thread's sums over the blocks it has scattered.
 struct BlockSums {
-  double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0;  // [J]
+  double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0, plastic = 0.0;  // [J]
   double touching = 0.0;                                                 // touching pairs
   double overlap_ratio = 0.0;  // the largest delta / min(R_i, R_j)
   double conductance = 0.0;    // the largest conductance [W/K]
@@ -240,15 +245,16 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   Acc ai = row_sums;
   BlockSums t = sums;
   {  // the block's sums (a vectorised reduction)
-    double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0, touching = 0.0;
-    double ratio = t.overlap_ratio, conductance = t.conductance;
-#pragma omp simd reduction(+ : elastic, friction, damping, stiffness, touching) \
+    double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0, plastic = 0.0;
+    double touching = 0.0, ratio = t.overlap_ratio, conductance = t.conductance;
+#pragma omp simd reduction(+ : elastic, friction, damping, stiffness, plastic, touching) \
     reduction(max : ratio, conductance)
     for (int l = 0; l < count; ++l) {
       elastic += blk.elastic[l];
       friction += blk.friction[l];
       damping += blk.damping[l];
       stiffness += blk.stiffness[l];
+      plastic += blk.plastic[l];
       touching += blk.touching[l];
       ratio = std::max(ratio, blk.overlap_ratio[l]);
       conductance = std::max(conductance, blk.conductance[l]);
@@ -257,6 +263,7 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     t.friction += friction;
     t.damping += damping;
     t.stiffness += stiffness;
+    t.plastic += plastic;
     t.touching += touching;
     t.overlap_ratio = ratio;
     t.conductance = conductance;
@@ -428,14 +435,17 @@ void Simulation<D>::pair_kernel(double dt) {
   if (!m_records_current) pack_records(0.0);
   const bool any_fixed = m_any_fixed_motion;
   const int single = m_single_material;
-  if (params.contact.rolling_resistance || params.reference_pair_kernel)
-    pair_kernel_reference(dt, any_fixed, single);
-  else if (single >= 0)
-    any_fixed ? pair_kernel_chunked<false, true>(dt, single)
-              : pair_kernel_chunked<false, false>(dt, single);
+  if (reference_kernels())
+    pair_kernel_reference(dt, any_fixed);
   else
-    any_fixed ? pair_kernel_chunked<true, true>(dt, single)
-              : pair_kernel_chunked<true, false>(dt, single);
+    with_law(materials.single_law(), [&]<class Law>() {
+      if (single >= 0)
+        any_fixed ? pair_kernel_chunked<Law, false, true>(dt, single)
+                  : pair_kernel_chunked<Law, false, false>(dt, single);
+      else
+        any_fixed ? pair_kernel_chunked<Law, true, true>(dt, single)
+                  : pair_kernel_chunked<Law, true, false>(dt, single);
+    });
   for (const Tally& tl : m_tally) {
     m_stats.particle_contacts += tl.contacts;
     m_stats.max_overlap_ratio = std::max(m_stats.max_overlap_ratio, tl.max_overlap_ratio);
@@ -443,18 +453,17 @@ void Simulation<D>::pair_kernel(double dt) {
 }
 
 template <int D>
-template <bool kPerPair, bool kAnyFixed>
+template <class Law, bool kPerPair, bool kAnyFixed>
 void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
   auto& p = particles;
   const int nt = m_threads, np = static_cast<int>(m_acc.size());
   const std::uint32_t* offsets = m_list.offsets().data();
   const std::uint32_t* partners = m_list.partners().data();
   const std::uint32_t* pair_row = m_pair_row.data();
-  const double fh = params.frictional_heat ? 1.0 : 0.0;
-  const double dh = params.damping_heat ? 1.0 : 0.0;
+  const HeatRouting heat = params.heat_routing();
   const int n_mat = materials.size();
-  const PairChunkParams* table = m_pair_table.data();  // (compute_forces fills it)
-  const PairChunkParams cp = kPerPair ? PairChunkParams{} : table[single_material * (n_mat + 1)];
+  const PairConstants* table = m_pair_table.data();  // (compute_forces fills it)
+  const PairConstants cp = kPerPair ? PairConstants{} : table[single_material * (n_mat + 1)];
   PairSlots<D> slots;
   slots.offsets = offsets;
   slots.row = pair_row;
@@ -497,12 +506,12 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
         // the law on every slot of the chunk; results kept where the pair touches
 #if defined(__AVX512F__)
         if constexpr (!kAnyFixed)
-          gather_slots_vector<D, kPerPair>(slots, k0, count, blk);
+          gather_slots_vector<D, Law::kConstants, kPerPair>(slots, k0, count, blk);
         else
 #endif
-          gather_slots<D, kPerPair, kAnyFixed>(slots, k0, count, blk);
+          gather_slots<D, Law::kConstants, kPerPair, kAnyFixed>(slots, k0, count, blk);
         if (prefetch) prefetch_partners<D>(partners, slots.particle, acc, lo, pf_mid, pf_end);
-        evaluate_slots<D, kPerPair>(slots, k0, count, cp, fh, dh, dt, blk);
+        evaluate_slots<Law, D, kPerPair>(slots, k0, count, cp, heat, dt, blk);
         scatter_slots<D>(slots, k0, count, blk, acc, lo, ai, row, sums);
       }
       if (k_begin < k_end) acc[row - lo].add(ai);
@@ -511,6 +520,7 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
       tl.friction = sums.friction;
       tl.damping = sums.damping;
       tl.stiffness = sums.stiffness;
+      tl.plastic = sums.plastic;
       tl.contacts = static_cast<long>(sums.touching);
       tl.max_overlap_ratio = sums.overlap_ratio;
       tl.max_conductance = sums.conductance;
@@ -520,20 +530,18 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
 }
 
 template <int D>
-void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_material) {
+void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed) {
   auto& p = particles;
   const int nt = m_threads, np = static_cast<int>(m_acc.size());
   const std::uint32_t* offsets = m_list.offsets().data();
   const std::uint32_t* partners = m_list.partners().data();
-  ContactHistoryColumns<D>& history = m_list.history();  // (the conductance follows from s_t)
+  ContactHistoryColumns<D>& history = m_list.history();
   const bool rolling = params.contact.rolling_resistance;
-  const bool frictional_heat = params.frictional_heat, damping_heat = params.damping_heat;
-  const ContactOptions opt = params.contact;
+  const HeatRouting route = params.heat_routing();
   const int* material = p.material.data();
+  const int n_mat = materials.size();
   const Hot* hot = m_hot.data();
-  const bool single = single_material >= 0;
-  const PairParams pp0 = single ? materials.pair(single_material, single_material) : PairParams{};
-  const DampingConstants dc0 = DampingConstants::of(pp0);
+  const PairConstants* table = m_pair_table.data();  // (compute_forces fills it)
 
   m_part_queues.reset(nt, np / nt);  // as in the vector kernel
 
@@ -545,84 +553,48 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed, int single_
       Acc* acc = thread_accumulators(part);  // particle i at acc[i - lo]
       const std::uint32_t lo = m_acc_lo[part];
       Tally tl{};
-      // shares the heat of one contact between i (a) and j (b); sums the causes
-      auto book = [&](Acc& a, Acc& b, double share, double friction, double damping,
-                      double stiffness) {
-        const double heat = (frictional_heat ? friction : 0.0) + (damping_heat ? damping : 0.0);
-        a.heat_pending += share * heat;
-        b.heat_pending += (1.0 - share) * heat;
-        tl.friction += friction;
-        tl.damping += damping;
-        tl.stiffness += stiffness;
-      };
       for (std::uint32_t i = m_row_split[part]; i < m_row_split[part + 1]; ++i) {
         const Hot hi = hot[i];
+        const bool held_i = any_fixed && p.fixed_motion(i);
         Acc ai{};
         for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
           const std::uint32_t j = partners[k];
           const Hot& hj = hot[j];
-          const Vec<D> d = hj.x - hi.x;
-          const double dist2 = norm2(d);
+          const ContactHistory<D> h0 = history.get(k);
           const double r_sum = hi.r + hj.r;
-          if (dist2 >= r_sum * r_sum) {
-            if (ContactHistory<D> h = history.get(k); h.active()) {
-              const ContactInput<D> in = pair_kinematics(hi, hj, d / std::sqrt(dist2));
-              const PairParams& pp = single ? pp0 : materials.pair(material[i], material[j]);
-              double damping = 0.0, stiffness = 0.0;
-              release_contact(in, h, dt, damping, stiffness);
-              history.set(k, h);
-              book(ai, acc[j - lo], pp.heat_share_i, 0.0, damping, stiffness);
-            }
+          const Vec<D> d = hj.x - hi.x;
+          const bool touching = norm2(d) < r_sum * r_sum;
+          if (!touching && !h0.active()) {
+            history.conductance()[k] = 0.0;
             continue;
           }
-          const double dist = std::sqrt(dist2);
-          ContactInput<D> in;
-          in.n = d / dist;
-          in.delta = r_sum - dist;
-          in.r_i = hi.r;
-          in.r_j = hj.r;
-          in.r_eff = in.r_i * in.r_j / r_sum;
-          in.v_rel = hi.v - hj.v;
-          in.w_i = hi.w;
-          in.w_j = hj.w;
-          if (!any_fixed) {
-            in.m_eff = hi.mass * hj.mass / (hi.mass + hj.mass);
-            in.i_eff = rolling ? p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]) : 0.0;
-          } else {
-            // a held particle acts as infinitely heavy for the damping
-            const bool fi = p.fixed_motion(i), fj = p.fixed_motion(j);
-            in.m_eff = fi && fj ? hi.mass * hj.mass / (hi.mass + hj.mass)
-                       : fi     ? hj.mass
-                       : fj     ? hi.mass
-                                : hi.mass * hj.mass / (hi.mass + hj.mass);
-            in.i_eff = fi && fj ? 0.0
-                       : fi     ? p.inertia[j]
-                       : fj     ? p.inertia[i]
-                                : p.inertia[i] * p.inertia[j] / (p.inertia[i] + p.inertia[j]);
-          }
-          const PairParams& pp = single ? pp0 : materials.pair(material[i], material[j]);
-          ContactHistory<D> h = history.get(k);
-          const ContactOutput<D> out =
-              evaluate_contact(in, pp, single ? dc0 : DampingConstants::of(pp), opt, h, dt);
+          const bool held_j = any_fixed && p.fixed_motion(j);
+          const PairConstants& q = table[material[i] * n_mat + material[j]];
+          PairLane<D> c = pair_lane(hi, hj, held_i, held_j, h0);
+          with_law(materials.pair(material[i], material[j]).law,
+                   [&]<class Law>() { evaluate_lane<Law, D>(c, q, dt); });
+          RollingInput<D> roll;
+          if (rolling) roll = {hi.w - hj.w, rolling_inertia(i, j, held_i, held_j)};
+          ContactHistory<D> h;
+          const ContactBooking<D> b =
+              book_lane(c, touching, q, route, rolling ? &roll : nullptr, dt, h);
           history.set(k, h);
-
+          history.conductance()[k] = b.conductance;
           Acc& aj = acc[j - lo];
-          ai.f += out.force;
-          aj.f -= out.force;
-          ai.torque += out.torque_i;
-          aj.torque += out.torque_j;
-          const double q = out.conductance * (hi.temperature - hj.temperature);  // i -> j [W]
-          ai.heat_rate -= q;
-          aj.heat_rate += q;
-          tl.max_conductance = std::max(tl.max_conductance, out.conductance);
-          tl.elastic += out.elastic_energy;
-          book(ai, aj, pp.heat_share_i, out.slip_heat + out.rolling_work, out.damping_work,
-               out.stiffness_work);
-          ++tl.contacts;
-          // max of delta / R_min without a division per contact
-          if (const double r_min = std::min(in.r_i, in.r_j);
-              in.delta > tl.max_overlap_ratio * r_min)
-            tl.max_overlap_ratio = std::max(tl.max_overlap_ratio, in.delta / r_min);
+          ai.f += b.force;
+          aj.f -= b.force;
+          ai.torque += b.torque_i;
+          aj.torque += b.torque_j;
+          const double flow = b.conductance * (hi.temperature - hj.temperature);  // i -> j [W]
+          ai.heat_rate -= flow;
+          aj.heat_rate += flow;
+          ai.heat_pending += b.heat_i;
+          aj.heat_pending += b.heat_j;
+          tl.add(b);
+          if (touching) {
+            ++tl.contacts;
+            tl.max_overlap_ratio = std::max(tl.max_overlap_ratio, c.delta / std::min(hi.r, hj.r));
+          }
         }
         acc[i - lo].add(ai);
       }

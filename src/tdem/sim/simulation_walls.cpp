@@ -1,19 +1,21 @@
 // The particle-wall contacts of one force evaluation. Each thread takes, on every wall, the
 // candidate slots of its own particles (thread_split), in the pair kernel's parallel
-// region before its parts of the pair kernel (walls_of_thread). Without rolling resistance the
-// touching candidates of each wall go in chunks through the pair kernel's vector law
-// (pair_chunk.hpp, with the wall as a partner of radius 0: R* = R_i, m* = m_i); with it, or with
-// params.reference_pair_kernel, the scalar loop over evaluate_contact (wall_slots_reference), the
-// reference the vector path is tested against (tests/unit/test_threading.cpp). A wall's contact
-// history, conductance and flux are kept per candidate slot s (particle m_wall_candidates[k][s]),
-// so both loops walk them in order.
+// region before its parts of the pair kernel (walls_of_thread). With one law for every pair
+// and no rolling resistance, the touching candidates of each wall go in chunks through the
+// pair kernel's vector law (pair_chunk.hpp, with the wall as a partner of radius 0: R* = R_i,
+// m* = m_i); otherwise (or with params.reference_pair_kernel) the scalar loop over
+// evaluate_lane (wall_slots_reference), the reference the vector path is tested against
+// (tests/unit/test_threading.cpp). Both use the law of the pair (particle material, wall
+// material). A wall's contact history, conductance and flux are kept per candidate slot s
+// (particle m_wall_candidates[k][s]), so both loops walk them in order.
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "tdem/contact/hertz_mindlin.hpp"
+#include "tdem/contact/contact_laws.hpp"
+#include "tdem/sim/contact_booking.hpp"
 #include "tdem/sim/pair_chunk.hpp"
 #include "tdem/sim/simulation.hpp"
 
@@ -39,7 +41,8 @@ void Simulation<D>::prepare_walls() {
 
 template <int D>
 void Simulation<D>::walls_of_thread(int t, double dt) {
-  const bool reference = params.contact.rolling_resistance || params.reference_pair_kernel;
+  const bool reference = reference_kernels();
+  const int law = materials.single_law();
   const std::uint32_t* range = m_thread_split.data();
   const std::size_t n_walls = walls.size();
   // the candidates ascend: thread t's particles have a contiguous range of slots per wall
@@ -55,7 +58,9 @@ void Simulation<D>::walls_of_thread(int t, double dt) {
     if (reference)
       wall_slots_reference(k, s_begin, s_end, dt, acc, m_wall_tally[t], wp);
     else
-      wall_slots_chunked(k, t, s_begin, s_end, dt, acc, m_wall_tally[t], wp);
+      with_law(law, [&]<class Law>() {
+        wall_slots_chunked<Law>(k, t, s_begin, s_end, dt, acc, m_wall_tally[t], wp);
+      });
   }
 }
 
@@ -83,80 +88,64 @@ void Simulation<D>::finish_walls() {
 }
 
 template <int D>
-double Simulation<D>::wall_contact_area(double r, double delta) const {
-  const double ac = std::sqrt(r * delta) * params.contact.contact_radius_factor;  // [m]
+double Simulation<D>::wall_contact_area(double r, double a_c) const {
+  const double ac = a_c * params.contact.contact_radius_factor;  // [m]
   if constexpr (D == 3) return std::numbers::pi * ac * ac;
   return 2.0 * ac * (params.mass_model == MassModel2D::cylinder ? params.thickness : 2.0 * r);
 }
 
 template <int D>
-void Simulation<D>::wall_release(std::size_t k, std::uint32_t s, std::uint32_t i, const Vec<D>& n,
-                                 double dt, Acc& a, Tally& tl, double& wall_heat) {
-  const Wall<D>& w = walls[k];
-  double damping = 0.0, stiffness = 0.0;
-  release_contact(wall_kinematics(m_hot[i], w, n), m_wall_history[k][s], dt, damping, stiffness);
-  const double share = materials.pair(particles.material[i], w.material).heat_share_i;
-  const double heat = params.damping_heat ? damping : 0.0;
-  a.heat_pending += share * heat;
-  wall_heat += (1.0 - share) * heat;
-  tl.damping += damping;
-  tl.stiffness += stiffness;
-}
-
-template <int D>
 void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t s, std::uint32_t i,
-                                        ContactInput<D> in, double dt, Acc& a, Tally& tl,
-                                        WallPartial& wp, double& wall_heat) {
+                                        bool touching, double delta, const Vec<D>& n, double dt,
+                                        Acc& a, Tally& tl, WallPartial& wp, double& wall_heat) {
   const auto& p = particles;
   const Wall<D>& w = walls[k];
   const Hot& hi = m_hot[i];
-  in.r_i = hi.r;
-  in.r_j = 0.0;
-  in.r_eff = hi.r;
-  in.m_eff = hi.mass;
-  in.v_rel = hi.v - w.velocity;
-  in.w_i = hi.w;
-  in.w_j = Spin<D>{};
-  in.i_eff = p.fixed_motion(i) ? 0.0 : p.inertia[i];
+  ContactHistory<D>& h = m_wall_history[k][s];
+  PairLane<D> c = wall_lane(hi, w.velocity, h);
+  // the geometry from the wall (a centre on or beyond the surface has no d = n (R - delta))
+  for (int d = 0; d < D; ++d) c.n[d] = n[d];
+  c.delta = touching ? delta : 0.0;
+  c.r_eff = hi.r;
+  c.m_eff = hi.mass;
   const PairParams& pp = materials.pair(p.material[i], w.material);
-  const ContactOutput<D> out = evaluate_contact(in, pp, params.contact, m_wall_history[k][s], dt);
-  a.f += out.force;
-  a.torque += out.torque_i;
-  wp.force -= out.force;
+  const PairConstants& q = m_pair_table[p.material[i] * materials.size() + w.material];
+  with_law(pp.law, [&]<class Law>() { evaluate_lane_geometry_set<Law, D>(c, q, dt); });
+  RollingInput<D> roll;
+  const bool rolling = params.contact.rolling_resistance;
+  if (rolling) roll = {hi.w, p.fixed_motion(i) ? 0.0 : p.inertia[i]};
+  const ContactBooking<D> b =
+      book_lane(c, touching, q, params.heat_routing(), rolling ? &roll : nullptr, dt, h);
+  tl.add(b);
+  a.heat_pending += b.heat_i;
+  wall_heat += b.heat_j;
+  if (!touching) return;
+  a.f += b.force;
+  a.torque += b.torque_i;
+  wp.force -= b.force;
   ++wp.contacts;
-  tl.elastic += out.elastic_energy;
-  wp.max_ratio = std::max(wp.max_ratio, in.delta / in.r_i);
-
-  // Heat: conduction into the wall by its thermal condition, then the dissipation shares.
+  wp.max_ratio = std::max(wp.max_ratio, delta / hi.r);
+  // conduction into the wall by its thermal condition
   if (w.thermal == WallThermal::fixed_temperature) {
-    const double q = out.conductance * (hi.temperature - w.temperature);
-    a.heat_rate -= q;
-    tl.max_conductance = std::max(tl.max_conductance, out.conductance);
-    m_wall_conductance[k][s] = out.conductance;
+    const double g = b.conductance;
+    a.heat_rate -= g * (hi.temperature - w.temperature);
+    m_wall_conductance[k][s] = g;
   } else if (w.thermal == WallThermal::heat_flux) {
-    const double q = w.heat_flux * wall_contact_area(hi.r, in.delta);
-    a.heat_rate += q;
-    m_wall_flux[k][s] = q;
+    const double flux = w.heat_flux * wall_contact_area(hi.r, c.a_c);
+    a.heat_rate += flux;
+    m_wall_flux[k][s] = flux;
   }
-  const double friction = out.slip_heat + out.rolling_work;
-  const double heat =
-      (params.frictional_heat ? friction : 0.0) + (params.damping_heat ? out.damping_work : 0.0);
-  a.heat_pending += pp.heat_share_i * heat;
-  wall_heat += (1.0 - pp.heat_share_i) * heat;
-  tl.friction += friction;
-  tl.damping += out.damping_work;
-  tl.stiffness += out.stiffness_work;
 }
 
 template <int D>
+template <class Law>
 void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_begin,
                                        std::uint32_t s_end, double dt, Acc* acc, Tally& tl,
                                        WallPartial& wp) {
   auto& p = particles;
   const int n_mat = materials.size();
-  const PairChunkParams* table = m_pair_table.data();  // (compute_forces fills it)
-  const double fh = params.frictional_heat ? 1.0 : 0.0;
-  const double dh = params.damping_heat ? 1.0 : 0.0;
+  const PairConstants* table = m_pair_table.data();  // (compute_forces fills it)
+  const HeatRouting heat = params.heat_routing();
   PairBlock<D>& blk = m_blocks[t];
   WallScratch& scratch = m_wall_scratch[t];
   if (scratch.history.size() != kPairChunk) scratch.history.assign_empty(kPairChunk);
@@ -174,7 +163,7 @@ void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_beg
 
   // the chunk's touching candidates through the vector law, then into the particles
   auto flush = [&] {
-    evaluate_slots<D, true, true>(slots, 0, count, PairChunkParams{}, fh, dh, dt, blk);
+    evaluate_slots<Law, D, true, true>(slots, 0, count, PairConstants{}, heat, dt, blk);
     for (int l = 0; l < count; ++l) {
       const std::uint32_t i = scratch.particle[l], s = scratch.slot[l];
       hist[s] = scratch.history.get(l);
@@ -194,6 +183,7 @@ void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_beg
       tl.friction += blk.friction[l];
       tl.damping += blk.damping[l];
       tl.stiffness += blk.stiffness[l];
+      tl.plastic += blk.plastic[l];
       a.heat_pending += blk.heat_i[l];
       wall_heat += blk.heat_j[l];
       // conduction into the wall by its thermal condition
@@ -203,8 +193,7 @@ void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_beg
         tl.max_conductance = std::max(tl.max_conductance, g);
         wall_h[s] = g;
       } else if (w.thermal == WallThermal::heat_flux) {
-        const double r = m_hot[i].r;
-        const double q = w.heat_flux * wall_contact_area(r, blk.overlap_ratio[l] * r);
+        const double q = w.heat_flux * wall_contact_area(m_hot[i].r, blk.a_c[l]);
         a.heat_rate += q;
         wall_q[s] = q;
       }
@@ -220,14 +209,12 @@ void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_beg
     double delta = 0.0;
     Vec<D> n{};
     if (!w.touch(hi.x, hi.r, delta, n)) {
-      if (hist[s].active()) wall_release(k, s, i, n, dt, acc[s], tl, wall_heat);
+      if (hist[s].active()) wall_contact_scalar(k, s, i, false, delta, n, dt, acc[s], tl, wp,
+                                                wall_heat);
       continue;
     }
     if (!(delta < hi.r)) {  // centre on or beyond the surface: no d = n (R - delta)
-      ContactInput<D> in;
-      in.delta = delta;
-      in.n = n;
-      wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat);
+      wall_contact_scalar(k, s, i, true, delta, n, dt, acc[s], tl, wp, wall_heat);
       continue;
     }
     // the wall as a partner of radius 0 at the contact point: d = n (R - delta)
@@ -247,7 +234,7 @@ void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_beg
     blk.m_den[l] = 1.0;
     blk.touching[l] = 1.0;
     blk.temperature_drop[l] = hi.temperature - w.temperature;
-    blk.set_params(l, table[p.material[i] * n_mat + w.material]);
+    blk.template set_params<Law::kConstants>(l, table[p.material[i] * n_mat + w.material]);
     scratch.history.set(l, hist[s]);
     scratch.particle[l] = i;
     scratch.slot[l] = s;
@@ -270,14 +257,13 @@ void Simulation<D>::wall_slots_reference(std::size_t k, std::uint32_t s_begin, s
   for (std::uint32_t s = s_begin; s < s_end; ++s) {
     const std::uint32_t i = candidates[s];
     const Hot& hi = m_hot[i];
-    ContactInput<D> in;
+    double delta = 0.0;
+    Vec<D> n{};
     wall_h[s] = 0.0;
     wall_q[s] = 0.0;
-    if (!w.touch(hi.x, hi.r, in.delta, in.n)) {
-      if (hist[s].active()) wall_release(k, s, i, in.n, dt, acc[s], tl, wall_heat);
-      continue;
-    }
-    wall_contact_scalar(k, s, i, in, dt, acc[s], tl, wp, wall_heat);
+    const bool touching = w.touch(hi.x, hi.r, delta, n);
+    if (touching || hist[s].active())
+      wall_contact_scalar(k, s, i, touching, delta, n, dt, acc[s], tl, wp, wall_heat);
   }
   wp.heat += wall_heat;
 }

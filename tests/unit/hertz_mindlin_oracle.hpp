@@ -1,23 +1,18 @@
 #pragma once
-// The Hertz–Mindlin contact law with viscous damping, rolling resistance, conduction and
-// frictional heat (MODEL.md §3–4), evaluated once per contact for forces and heat alike.
-// Particle–particle and particle–wall contacts share it (a wall has R = m = infinity).
+// A test oracle: the Hertz–Mindlin contact law with viscous damping, rolling resistance,
+// conduction and frictional heat (docs/MODEL.md §3–4) written out plainly, one contact at a
+// time, with the textbook's branches and vectors, independently of the engine's law stages
+// (src/tdem/contact/law_hertz_mindlin.hpp and src/tdem/sim/pair_chunk.hpp). The engine's
+// kernels are tested against it (tests/unit/test_pair_kernel.cpp, test_contact_law.cpp).
 #include <algorithm>
 #include <cmath>
 
 #include "tdem/contact/contact_history.hpp"
+#include "tdem/contact/contact_law.hpp"
 #include "tdem/core/vec.hpp"
 #include "tdem/state/material.hpp"
 
 namespace tdem {
-
-/// Switches of the contact law, fixed for a run.
-struct ContactOptions {
-  bool rolling_resistance = false;  ///< constant-torque rolling friction
-  bool conduction = true;           ///< contact conduction H = 2 k a
-  /// a_real / a_sim = (E_sim / E_real)^(1/3) when a softened E is used (1 = off)
-  double contact_radius_factor = 1.0;
-};
 
 /// Geometry and kinematics of one contact, as seen from body i towards body j.
 template <int D>
