@@ -46,12 +46,11 @@ std::string stage_list(const scenario::ScenarioConfig& cfg) {
 
 std::string time_step_line(const scenario::ScenarioConfig& cfg,
                            const scenario::TimeStepChoice& step) {
-  const std::string origin = step.explicit_dt             ? "given"
-                             : step.limited_by == "hertz" ? "automatic, Hertz collision time / 50"
-                                                          : fmt::format(
-                                                                "automatic, dt_safety {} x "
-                                                                "Rayleigh time",
-                                                                cfg.simulation.dt_safety);
+  const std::string origin =
+      step.explicit_dt ? "given"
+      : step.limited_by == "hertz"
+          ? fmt::format("automatic, {} collision time / 50", step.collision_label())
+          : fmt::format("automatic, dt_safety {} x Rayleigh time", cfg.simulation.dt_safety);
   return fmt::format(
       "time step dt = {:.4g} s ({}); stable limit {:.4g} s = min(T_R = {:.4g} s, t_c / {:.0f} "
       "= {:.4g} s at impact_speed {:.4g} m/s), dt / limit = {:.3g}",

@@ -23,10 +23,17 @@
 //               from the overlap, R*, m* and the law's history: the contact radius a_c
 //               (conduction and, through the law's s_t, the tangential spring use it) and
 //               lane.aux, any scratch value normal() needs (the first vector loop)
+//   kPlastic    whether the law does plastic work (false: the kernel books none)
 //   normal(lane, constants, delta_dot, dt)
 //               the normal force (elastic part, with its damping, never attractive), the
-//               tangential stiffness s_t and dashpot gamma_t, the stored normal energy, the
 //               plastic work of this step and the new history (the second vector loop)
+//   tangential(lane, constants)
+//               the tangential stiffness s_t and dashpot gamma_t from the contact radius
+//               (and aux) of the lane (the third and fourth loops: recomputed there, which
+//               is cheaper than carrying them through the chunk's buffer)
+//   normal_energy(lane, constants)
+//               the stored normal elastic energy from the lane's f_elastic and delta (and
+//               the law's history) (the fourth loop)
 //   collision_time(m_eff, r_eff, v0, constants)
 //               the duration of a normal impact at speed v0 [s], for the time step
 // Every function is branch-free arithmetic on doubles (lanes apart run it on finite values:
@@ -128,10 +135,10 @@ struct PairLane {
   double f_n;        ///< normal force (repulsive > 0) [N]
   double f_elastic;  ///< its elastic part [N]
   double f_nd;       ///< its damping part [N]
-  double s_t;        ///< tangential stiffness [N/m]
-  double gamma_t;    ///< tangential dashpot [N s/m]
-  double e_normal;   ///< stored normal elastic energy after the step [J]
   double plastic;    ///< plastic work of the normal force in this step [J]
+  double s_t;        ///< tangential stiffness [N/m] (Law::tangential)
+  double gamma_t;    ///< tangential dashpot [N s/m] (Law::tangential)
+  double e_normal;   ///< stored normal elastic energy after the step [J] (Law::normal_energy)
   // the spring rotated and stretched (pair_lane_spring); the stretched spring is in xi
   double v_t[D];             ///< tangential velocity of the contact points [m/s]
   double damping_normal;     ///< normal dashpot work over the step [J]
@@ -166,8 +173,13 @@ concept ContactLaw = requires(PairLane<3>& c3, PairLane<2>& c2, const PairConsta
   L::constants(p, values, law);
   L::contact_radius(c3, q);
   L::contact_radius(c2, q);
+  { L::kPlastic } -> std::convertible_to<bool>;
   L::normal(c3, q, 0.0, 0.0);
   L::normal(c2, q, 0.0, 0.0);
+  L::tangential(c3, q);
+  L::tangential(c2, q);
+  L::normal_energy(c3, q);
+  L::normal_energy(c2, q);
   { L::collision_time(1.0, 1.0, 1.0, q) } -> std::convertible_to<double>;
 } && (L::kHistory >= 0 && L::kHistory <= kLawHistory && L::kConstants <= kLawConstants &&
      L::kKeys.size() <= kLawKeys);

@@ -16,6 +16,7 @@ struct HertzMindlinLaw {
   static constexpr std::string_view kName = "hertz_mindlin";
   static constexpr int kConstants = 4;
   static constexpr int kHistory = 0;
+  static constexpr bool kPlastic = false;
   static constexpr std::array<LawKey, 0> kKeys{};  // E, nu, e of the material
   // constants: 2 E* [Pa], 8 G* [Pa], and the dashpots' c_n, c_t: gamma = c sqrt(a m*),
   // c_n = -2 sqrt(5/6) beta sqrt(2 E*), c_t = -2 sqrt(5/6) beta sqrt(8 G*)
@@ -46,10 +47,20 @@ struct HertzMindlinLaw {
     c.f_n = f_n;
     c.f_elastic = f_elastic;
     c.f_nd = f_n - f_elastic;  // the dashpot force actually applied (after the clamp)
+    c.plastic = 0.0;
+  }
+
+  /// s_t = 8 G* a, gamma_t = c_t sqrt(a m*).
+  template <int D>
+  [[gnu::always_inline]] static void tangential(PairLane<D>& c, const PairConstants& q) {
     c.s_t = q.law[kG8] * c.a_c;
     c.gamma_t = q.law[kCt] * c.aux;
-    c.e_normal = 0.4 * f_elastic * c.delta;
-    c.plastic = 0.0;
+  }
+
+  /// 2/5 F_el delta = 8/15 E* sqrt(R*) delta^2.5.
+  template <int D>
+  [[gnu::always_inline]] static void normal_energy(PairLane<D>& c, const PairConstants&) {
+    c.e_normal = 0.4 * c.f_elastic * c.delta;
   }
 
   static double collision_time(double m_eff, double r_eff, double v0, const PairConstants& q) {

@@ -18,8 +18,9 @@ namespace tdem {
 
 struct HookeHysteresisLaw {
   static constexpr std::string_view kName = "hooke_hysteresis";
-  static constexpr int kConstants = 4;
+  static constexpr int kConstants = 5;
   static constexpr int kHistory = 1;  // delta_max [m]
+  static constexpr bool kPlastic = true;
   enum : int { kK1, kK2, kKt };       // the keys, in this order
   static constexpr std::array<LawKey, 3> kKeys{{
       {"loading_stiffness", "N/m", "k1", 0.0, true},
@@ -28,8 +29,8 @@ struct HookeHysteresisLaw {
       {"tangential_stiffness", "N/m", "k_t", 0.0, false,
        std::numeric_limits<double>::infinity(), -1.0},
   }};
-  // constants: k1, k2, k_t [N/m], and 1 - k1/k2 [-]
-  enum : int { kCk1, kCk2, kCkt, kCPlastic };
+  // constants: k1, k2, k_t [N/m], 1 - k1/k2 [-], 1 / (2 k2) [m/N]
+  enum : int { kCk1, kCk2, kCkt, kCPlastic, kCHalfCompliance };
 
   /// values: k1, k2, k_t in kKeys order (k_t < 0: not given).
   static void constants(const PairParams&, const double* values, double* law) {
@@ -38,6 +39,7 @@ struct HookeHysteresisLaw {
     law[kCk2] = k2;
     law[kCkt] = values[kKt] >= 0.0 ? values[kKt] : 2.0 / 7.0 * k1;
     law[kCPlastic] = 1.0 - k1 / k2;
+    law[kCHalfCompliance] = 0.5 / k2;
   }
 
   /// The contact radius of the overlap, a = sqrt(R* delta) (for conduction).
@@ -60,12 +62,22 @@ struct HookeHysteresisLaw {
     c.f_n = f_elastic;
     c.f_elastic = f_elastic;
     c.f_nd = 0.0;
-    c.s_t = q.law[kCkt];
-    c.gamma_t = 0.0;
-    c.e_normal = 0.5 * k2 * stretch * stretch;
     // W_p(delta_max) = k1 delta_max^2 (1 - k1/k2) / 2, booked as delta_max grows
     c.plastic = 0.5 * k1 * plastic_ratio * (max_new * max_new - max_old * max_old);
     c.law_history[0] = max_new;
+  }
+
+  /// The constant k_t, no dashpot.
+  template <int D>
+  [[gnu::always_inline]] static void tangential(PairLane<D>& c, const PairConstants& q) {
+    c.s_t = q.law[kCkt];
+    c.gamma_t = 0.0;
+  }
+
+  /// k2 (delta - delta_0)^2 / 2 = F_el^2 / (2 k2).
+  template <int D>
+  [[gnu::always_inline]] static void normal_energy(PairLane<D>& c, const PairConstants& q) {
+    c.e_normal = q.law[kCHalfCompliance] * c.f_elastic * c.f_elastic;
   }
 
   /// Half a period on k1 and half on k2: pi/2 (sqrt(m*/k1) + sqrt(m*/k2)) [s].

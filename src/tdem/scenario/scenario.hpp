@@ -54,6 +54,9 @@ struct ThermalConfig {
 struct MaterialPairConfig {
   std::string a, b;  ///< material names
   std::optional<double> restitution, friction, rolling_friction;
+  std::optional<int> contact_law;  ///< the law of the pair's contacts (contact_laws.hpp)
+  /// values of that law's keys, in its kKeys order (NaN: from the materials)
+  std::array<double, kLawKeys> law_values = Material::unset_law_values();
   int line = 0;
 };
 

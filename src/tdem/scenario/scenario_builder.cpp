@@ -1,5 +1,7 @@
 #include "tdem/scenario/scenario_builder.hpp"
 
+#include "tdem/contact/contact_laws.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -20,11 +22,6 @@ double particle_mass(const ScenarioConfig& cfg, const Material& m, double radius
 
 namespace {
 
-double effective_modulus(const Material& a, const Material& b) {
-  return 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
-                (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
-}
-
 template <int D>
 Vec<D> to_vec(const Vec3d& v) {
   Vec<D> out;
@@ -39,14 +36,32 @@ TimeStepChoice choose_time_step(const Scenario& s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   TimeStepChoice c;
   c.rayleigh_time = kInf;
-  // smallest radius per material among the particles
+  const MaterialTable table = material_table(cfg, nullptr);
+  const int hertz = *find_law(HertzMindlinLaw::kName);
+  // smallest radius per material among the particles; the Rayleigh time of the materials
+  // whose law is elastic Hertz-Mindlin (the others set their stiffness themselves)
   std::vector<double> r_min(cfg.materials.size(), kInf);
   for (const ParticleSpec& p : s.particles) {
     r_min[p.material] = std::min(r_min[p.material], p.radius);
-    c.rayleigh_time = std::min(c.rayleigh_time, rayleigh_time(cfg.materials[p.material], p.radius));
+    if (cfg.materials[p.material].contact_law == hertz)
+      c.rayleigh_time =
+          std::min(c.rayleigh_time, rayleigh_time(cfg.materials[p.material], p.radius));
   }
   const double v0 = cfg.simulation.impact_speed;
   c.hertz_time = kInf;
+  c.collision_law = std::string(HertzMindlinLaw::kName);
+  // the collision time of pair (a, b) by its law, for m*, R* [kg, m]
+  auto collision = [&](int a, int b, double m_eff, double r_eff) {
+    const PairParams& pp = table.pair(a, b);
+    const PairConstants q = PairConstants::of(pp, ContactOptions{});
+    const double t = with_law(pp.law, [&]<class Law>() {
+      return Law::collision_time(m_eff, r_eff, v0, q);
+    });
+    if (t < c.hertz_time) {
+      c.hertz_time = t;
+      c.collision_law = std::string(law_info(pp.law).name);
+    }
+  };
   for (std::size_t a = 0; a < r_min.size(); ++a) {
     if (!std::isfinite(r_min[a])) continue;
     const Material& ma = cfg.materials[a];
@@ -57,14 +72,10 @@ TimeStepChoice choose_time_step(const Scenario& s) {
       const double mass_b = particle_mass(cfg, mb, r_min[b]);
       const double m_eff = mass_a * mass_b / (mass_a + mass_b);
       const double r_eff = r_min[a] * r_min[b] / (r_min[a] + r_min[b]);
-      c.hertz_time =
-          std::min(c.hertz_time, hertz_collision_time(m_eff, r_eff, effective_modulus(ma, mb), v0));
+      collision(static_cast<int>(a), static_cast<int>(b), m_eff, r_eff);
     }
-    for (const WallConfig& w : cfg.walls) {
-      const Material& mw = cfg.materials[cfg.material_index(w.material)];
-      c.hertz_time = std::min(
-          c.hertz_time, hertz_collision_time(mass_a, r_min[a], effective_modulus(ma, mw), v0));
-    }
+    for (const WallConfig& w : cfg.walls)
+      collision(static_cast<int>(a), cfg.material_index(w.material), mass_a, r_min[a]);
   }
   c.dt_rayleigh = cfg.simulation.dt_safety * c.rayleigh_time;
   c.dt_hertz = c.hertz_time / kStepsPerCollision;
@@ -95,6 +106,8 @@ MaterialTable material_table(const ScenarioConfig& cfg, const StageContactOverri
     o.a = cfg.material_index(p.a);
     o.b = cfg.material_index(p.b);
     o.restitution = p.restitution;
+    o.contact_law = p.contact_law;
+    o.law_values = p.law_values;
     o.friction = contact && contact->friction ? contact->friction : p.friction;
     o.rolling_friction =
         contact && contact->rolling_friction ? contact->rolling_friction : p.rolling_friction;

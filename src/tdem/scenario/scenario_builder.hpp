@@ -20,6 +20,11 @@ struct TimeStepChoice {
   double dt = 0.0;             ///< the step used [s]
   double rayleigh_time = 0.0;  ///< T_R of the smallest particle [s]
   double hertz_time = 0.0;     ///< t_c of the shortest collision at impact_speed [s]
+  std::string collision_law;   ///< the contact law of that collision
+  /// "Hertz" for hertz_mindlin, else the law's name: "<label> collision time" in messages
+  std::string collision_label() const {
+    return collision_law == "hertz_mindlin" ? "Hertz" : collision_law;
+  }
   double dt_rayleigh = 0.0;    ///< dt_safety * T_R [s]
   double dt_hertz = 0.0;       ///< t_c / kStepsPerCollision [s]
   /// the stable limit of an explicit dt, min(T_R, t_c / kMinStepsPerCollision) [s]

@@ -1,5 +1,8 @@
 #include "tdem/scenario/scenario_loader.hpp"
 
+#include "tdem/contact/contact_laws.hpp"
+#include "tdem/scenario/contact_law_keys.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -111,6 +114,11 @@ Material read_material(TableReader& r) {
   if (!is_plain_name(m.name))
     r.fail("name",
            fmt::format("\"{}\" may only contain letters, digits, '_', '-' and '.'", m.name));
+  m.contact_law = *read_contact_law(r, false, m.law_values);
+  if (m.contact_law != 0 && r.has("restitution"))
+    r.fail("restitution", fmt::format("does not belong to contact_law = \"{}\": its "
+                                      "restitution follows from its stiffnesses",
+                                      law_info(m.contact_law).name));
   m.density = r.number("density", m.density, Range::positive("rho"));
   m.youngs_modulus = r.number("youngs_modulus", m.youngs_modulus, Range::positive("E"));
   m.poisson_ratio = r.number("poisson_ratio", m.poisson_ratio, Range::open(-1.0, 0.5, "nu"));
@@ -136,13 +144,53 @@ MaterialPairConfig read_material_pair(TableReader& r, const ScenarioConfig& cfg)
   p.restitution = r.optional_number("restitution", Range::left_open(0.0, 1.0, "e"));
   p.friction = r.optional_number("friction", Range::non_negative("mu"));
   p.rolling_friction = r.optional_number("rolling_friction", Range::non_negative("mu_r"));
-  if (!p.restitution && !p.friction && !p.rolling_friction)
-    r.fail("materials", "sets nothing; give restitution, friction or rolling_friction");
+  p.contact_law = read_contact_law(r, true, p.law_values);
+  bool any_law_value = false;
+  for (double v : p.law_values) any_law_value = any_law_value || !std::isnan(v);
+  if (!p.restitution && !p.friction && !p.rolling_friction && !p.contact_law && !any_law_value)
+    r.fail("materials",
+           "sets nothing; give restitution, friction, rolling_friction or contact_law");
   for (const auto& q : cfg.material_pairs)
     if ((q.a == p.a && q.b == p.b) || (q.a == p.b && q.b == p.a))
       r.fail("materials",
              fmt::format("the pair (\"{}\", \"{}\") is already set at line {}", p.a, p.b, q.line));
   return p;
+}
+
+/// Every pair of materials has one contact law with all its keys (MaterialTable::finalize
+/// would refuse it later without file and line).
+void check_contact_laws(const ScenarioConfig& cfg) {
+  const int n = static_cast<int>(cfg.materials.size());
+  for (int a = 0; a < n; ++a)
+    for (int b = a; b < n; ++b) {
+      const Material& A = cfg.materials[a];
+      const Material& B = cfg.materials[b];
+      const MaterialPairConfig* pair = nullptr;
+      for (const auto& p : cfg.material_pairs)
+        if ((p.a == A.name && p.b == B.name) || (p.a == B.name && p.b == A.name)) pair = &p;
+      const int law = pair && pair->contact_law ? *pair->contact_law : A.contact_law;
+      const int line = pair ? pair->line : cfg.material_lines[b];
+      if (!(pair && pair->contact_law) && A.contact_law != B.contact_law)
+        throw InputError(cfg.file, line, "contact_law",
+                         fmt::format("materials \"{}\" (\"{}\") and \"{}\" (\"{}\") use "
+                                     "different contact laws; name the law of their contacts "
+                                     "in a [[material_pair]] with contact_law",
+                                     A.name, law_info(A.contact_law).name, B.name,
+                                     law_info(B.contact_law).name));
+      const LawInfo info = law_info(law);
+      for (std::size_t k = 0; k < info.keys.size(); ++k) {
+        const bool given = (pair && !std::isnan(pair->law_values[k])) ||
+                           (A.contact_law == law && !std::isnan(A.law_values[k])) ||
+                           (B.contact_law == law && !std::isnan(B.law_values[k])) ||
+                           !std::isnan(info.keys[k].fallback);
+        if (!given)
+          throw InputError(cfg.file, line, std::string(info.keys[k].name),
+                           fmt::format("is required for the contacts of \"{}\" and \"{}\" "
+                                       "(contact_law = \"{}\"); give it in their "
+                                       "[[material_pair]]",
+                                       A.name, B.name, info.name));
+      }
+    }
 }
 
 Vec3d unit_vector(TableReader& r, const char* key, int dim) {
@@ -473,6 +521,7 @@ Scenario load_scenario_table(const toml::table& root, const std::string& name,
     cfg.material_pairs.push_back(read_material_pair(r, cfg));
     r.finish();
   }
+  check_contact_laws(cfg);
   for (const toml::table* t : top.table_array("wall")) {
     TableReader r(*t, name, "wall");
     cfg.walls.push_back(read_wall(r, cfg, static_cast<int>(cfg.walls.size())));

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "tdem/contact/contact_laws.hpp"
 #include "tdem/scenario/scenario_stages.hpp"
 
 namespace tdem::scenario {
@@ -84,6 +85,14 @@ const char* source_name(ParticleSource s) {
       return "random";
   }
   return "list";
+}
+
+/// contact_law and the values its keys were given (a law's default key is left out).
+void write_contact_law(Writer& w, int law, const std::array<double, kLawKeys>& values) {
+  const LawInfo info = law_info(law);
+  w.line("contact_law", quote(std::string(info.name)));
+  for (std::size_t k = 0; k < info.keys.size(); ++k)
+    if (!std::isnan(values[k])) w.line(std::string(info.keys[k].name), num(values[k]));
 }
 
 void write_block(Writer& w, const ParticleBlockConfig& b, int dim) {
@@ -248,10 +257,11 @@ std::string resolved_scenario_toml(const ScenarioConfig& cfg) {
   for (const Material& m : cfg.materials) {
     w.header("[[material]]");
     w.line("name", quote(m.name));
+    write_contact_law(w, m.contact_law, m.law_values);
     w.line("density", num(m.density));
     w.line("youngs_modulus", num(m.youngs_modulus));
     w.line("poisson_ratio", num(m.poisson_ratio));
-    w.line("restitution", num(m.restitution));
+    if (m.contact_law == 0) w.line("restitution", num(m.restitution));
     w.line("friction", num(m.friction));
     w.line("rolling_friction", num(m.rolling_friction));
     w.line("conductivity", num(m.conductivity));
@@ -264,6 +274,7 @@ std::string resolved_scenario_toml(const ScenarioConfig& cfg) {
     if (p.restitution) w.line("restitution", num(*p.restitution));
     if (p.friction) w.line("friction", num(*p.friction));
     if (p.rolling_friction) w.line("rolling_friction", num(*p.rolling_friction));
+    if (p.contact_law) write_contact_law(w, *p.contact_law, p.law_values);
   }
   for (const WallConfig& c : cfg.walls) {
     w.header("[[wall]]");

@@ -72,9 +72,6 @@ struct alignas(64) PairBlock {
   // the law's normal part and the spring's terms, from the second loop to the last
   alignas(64) double v_t[D][N];                      ///< [m/s]
   alignas(64) double f_n[N], f_elastic[N], f_nd[N];  ///< [N]
-  alignas(64) double s_t[N];                         ///< [N/m]
-  alignas(64) double gamma_t[N];                     ///< [N s/m]
-  alignas(64) double e_normal[N];                    ///< [J]
   alignas(64) double damping_normal[N];              ///< [J]
   alignas(64) double spring_old_v[N];                ///< [W]
   alignas(64) double spring_energy_old[N];           ///< [J]
@@ -95,7 +92,7 @@ struct alignas(64) PairBlock {
   alignas(64) double friction[N];       ///< slip heat [J]
   alignas(64) double damping[N];        ///< damping work, of contacts released too [J]
   alignas(64) double stiffness[N];      ///< stiffness-change work [J]
-  alignas(64) double plastic[N];        ///< plastic work [J]
+  alignas(64) double plastic[N];        ///< plastic work [J] (written by plastic laws only)
   alignas(64) double overlap_ratio[N];  ///< delta / min(R_i, R_j) [-]
 
   /// Lane l's constants (the law's first kConstants).
@@ -107,13 +104,11 @@ struct alignas(64) PairBlock {
     heat_share_i[l] = q.heat_share_i;
   }
   template <int kConstants>
-  PairConstants params(int l) const {
-    PairConstants q;
+  void load_params(int l, PairConstants& q) const {
     for (int c = 0; c < kConstants; ++c) q.law[c] = law[c][l];
     q.friction = friction_coefficient[l];
     q.conductance_factor = conductance_factor[l];
     q.heat_share_i = heat_share_i[l];
-    return q;
   }
 };
 
@@ -205,8 +200,9 @@ template <class Law, int D>
 /// The third stage: the Coulomb cut-back, as the factors pair_lane_friction applies (gross
 /// slip cuts the spring back; in stick spring + dashpot is capped). Its own vector loop: the
 /// chain of a square root and a division, which the rest of the law then does not wait for.
-template <int D>
+template <class Law, int D>
 [[gnu::always_inline]] inline void pair_lane_cutback(PairLane<D>& c, const PairConstants& q) {
+  Law::tangential(c, q);
   const double s_t = c.s_t, gamma_t = c.gamma_t;
   const double f_max = q.friction * c.f_n, f_max2 = f_max * f_max;
   double fs2 = 0.0, ft2 = 0.0;
@@ -227,9 +223,11 @@ template <int D>
 
 /// The last stage: pair_lane_cutback's factors applied, the forces, the new history and the
 /// energies of the step [s].
-template <int D>
+template <class Law, int D>
 [[gnu::always_inline]] inline void pair_lane_friction(PairLane<D>& c, const PairConstants& q,
                                                       double dt) {
+  Law::tangential(c, q);
+  Law::normal_energy(c, q);
   double xi[D], v_t[D], n[D];
   for (int a = 0; a < D; ++a) {
     xi[a] = c.xi[a];
@@ -292,8 +290,8 @@ template <class Law, int D>
                                                               const PairConstants& q, double dt) {
   Law::contact_radius(c, q);
   pair_lane_spring<Law, D>(c, q, dt);
-  pair_lane_cutback<D>(c, q);
-  pair_lane_friction<D>(c, q, dt);
+  pair_lane_cutback<Law, D>(c, q);
+  pair_lane_friction<Law, D>(c, q, dt);
 }
 
 /// The contact law of one contact from its inputs and history: every stage in a row. The
@@ -379,8 +377,9 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     c.m_den = blk.m_den[l];
     for (int h = 0; h < H; ++h) c.law_history[h] = h_law[h][l];
     pair_lane_geometry<D, kWall>(c);
-    PairConstants q = cp;
-    if constexpr (kPerPair) q = blk.template params<C>(l);
+    PairConstants q_lane;  // (a copy of cp per lane would not vectorise: read cp in place)
+    if constexpr (kPerPair) blk.template load_params<C>(l, q_lane);
+    const PairConstants& q = kPerPair ? q_lane : cp;
     Law::contact_radius(c, q);
     if constexpr (!kWall) {  // (the walls' kernel passes touching candidates only)
       const double r_sum = c.r_i + c.r_j;
@@ -408,8 +407,9 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     c.aux = blk.aux[l];
     c.stiffness = h_st[l];
     c.normal_damping = h_nd[l];
-    PairConstants q = cp;
-    if constexpr (kPerPair) q = blk.template params<C>(l);
+    PairConstants q_lane;  // (a copy of cp per lane would not vectorise: read cp in place)
+    if constexpr (kPerPair) blk.template load_params<C>(l, q_lane);
+    const PairConstants& q = kPerPair ? q_lane : cp;
     pair_lane_spring<Law, D>(c, q, dt);
     const double on = blk.touching[l];
     for (int h = 0; h < H; ++h) h_law[h][l] = on * c.law_history[h];  // (apart: none)
@@ -420,10 +420,7 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     blk.f_n[l] = c.f_n;
     blk.f_elastic[l] = c.f_elastic;
     blk.f_nd[l] = c.f_nd;
-    blk.s_t[l] = c.s_t;
-    blk.gamma_t[l] = c.gamma_t;
-    blk.e_normal[l] = c.e_normal;
-    blk.plastic[l] = on * c.plastic;
+    if constexpr (Law::kPlastic) blk.plastic[l] = on * c.plastic;
     blk.damping_normal[l] = c.damping_normal;
     blk.spring_old_v[l] = c.spring_old_v;
     blk.spring_energy_old[l] = c.spring_energy_old;
@@ -438,12 +435,13 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
       c.xi[a] = h_xi[a][l];
       c.v_t[a] = blk.v_t[a][l];
     }
-    c.s_t = blk.s_t[l];
-    c.gamma_t = blk.gamma_t[l];
+    c.a_c = blk.a_c[l];
+    c.aux = blk.aux[l];
     c.f_n = blk.f_n[l];
-    PairConstants q = cp;
-    if constexpr (kPerPair) q = blk.template params<C>(l);
-    pair_lane_cutback<D>(c, q);
+    PairConstants q_lane;  // (a copy of cp per lane would not vectorise: read cp in place)
+    if constexpr (kPerPair) blk.template load_params<C>(l, q_lane);
+    const PairConstants& q = kPerPair ? q_lane : cp;
+    pair_lane_cutback<Law, D>(c, q);
     blk.slide[l] = c.slide;
     blk.scale[l] = c.scale;
   }
@@ -461,9 +459,8 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     const double on = blk.touching[l], off = 1.0 - on;  // 1 or 0
     c.delta = blk.delta[l];
     c.a_c = blk.a_c[l];
-    c.s_t = blk.s_t[l];
-    c.gamma_t = blk.gamma_t[l];
-    c.e_normal = blk.e_normal[l];
+    c.aux = blk.aux[l];
+    for (int h = 0; h < H; ++h) c.law_history[h] = h_law[h][l];
     c.f_n = blk.f_n[l];
     c.f_elastic = blk.f_elastic[l];
     c.f_nd = blk.f_nd[l];
@@ -473,9 +470,10 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     c.damping_old_v = blk.damping_old_v[l];
     c.release_damping = blk.release_damping[l];
     c.release_stiffness = blk.release_stiffness[l];
-    PairConstants q = cp;
-    if constexpr (kPerPair) q = blk.template params<C>(l);
-    pair_lane_friction<D>(c, q, dt);
+    PairConstants q_lane;  // (a copy of cp per lane would not vectorise: read cp in place)
+    if constexpr (kPerPair) blk.template load_params<C>(l, q_lane);
+    const PairConstants& q = kPerPair ? q_lane : cp;
+    pair_lane_friction<Law, D>(c, q, dt);
     const double share_i = q.heat_share_i;
     const double r_min = kWall || r_i < r_j ? r_i : r_j;
 
@@ -498,7 +496,8 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     blk.heat_flow[l] = g * blk.temperature_drop[l];
     const double slip = on * c.slip_heat;
     const double damp = on * c.damping_work + off * c.release_damping;
-    const double heat_made = fh * slip + dh * damp + ph * blk.plastic[l];
+    const double plastic = Law::kPlastic ? blk.plastic[l] : 0.0;  // (elastic laws: none)
+    const double heat_made = fh * slip + dh * damp + ph * plastic;
     blk.heat_i[l] = share_i * heat_made;
     blk.heat_j[l] = (1.0 - share_i) * heat_made;
     blk.elastic[l] = on * c.elastic;

@@ -232,8 +232,8 @@ struct BlockSums {
 
 /// The third pass: the block's results into the part's accumulators (particle i at
 /// accumulators[i - lo]). Row i's sums stay in `ai` while the row lasts (`row`: its
-/// particle), partner j's are added one by one.
-template <int D, class Acc>
+/// particle), partner j's are added one by one. kPlastic: the block has plastic work to sum.
+template <int D, bool kPlastic, class Acc>
 void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
                    const PairBlock<D>& block, Acc* accumulators, std::uint32_t lo, Acc& row_sums,
                    std::uint32_t& row, BlockSums& sums) {
@@ -254,7 +254,7 @@ void scatter_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
       friction += blk.friction[l];
       damping += blk.damping[l];
       stiffness += blk.stiffness[l];
-      plastic += blk.plastic[l];
+      if constexpr (kPlastic) plastic += blk.plastic[l];
       touching += blk.touching[l];
       ratio = std::max(ratio, blk.overlap_ratio[l]);
       conductance = std::max(conductance, blk.conductance[l]);
@@ -512,7 +512,7 @@ void Simulation<D>::pair_kernel_chunked(double dt, int single_material) {
           gather_slots<D, Law::kConstants, kPerPair, kAnyFixed>(slots, k0, count, blk);
         if (prefetch) prefetch_partners<D>(partners, slots.particle, acc, lo, pf_mid, pf_end);
         evaluate_slots<Law, D, kPerPair>(slots, k0, count, cp, heat, dt, blk);
-        scatter_slots<D>(slots, k0, count, blk, acc, lo, ai, row, sums);
+        scatter_slots<D, Law::kPlastic>(slots, k0, count, blk, acc, lo, ai, row, sums);
       }
       if (k_begin < k_end) acc[row - lo].add(ai);
       Tally tl{};

@@ -183,7 +183,7 @@ void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_beg
       tl.friction += blk.friction[l];
       tl.damping += blk.damping[l];
       tl.stiffness += blk.stiffness[l];
-      tl.plastic += blk.plastic[l];
+      if constexpr (Law::kPlastic) tl.plastic += blk.plastic[l];
       a.heat_pending += blk.heat_i[l];
       wall_heat += blk.heat_j[l];
       // conduction into the wall by its thermal condition

@@ -40,17 +40,18 @@ void report_start(io::RunLog& log, const scenario::Scenario& sc,
       fmt::format("  time step dt = {:.4g} s ({})", step.dt,
                   step.explicit_dt ? "given in the scenario"
                   : step.limited_by == "hertz"
-                      ? fmt::format("limited by the Hertz collision time / {:.0f}",
-                                    scenario::kStepsPerCollision)
+                      ? fmt::format("limited by the {} collision time / {:.0f}",
+                                    step.collision_label(), scenario::kStepsPerCollision)
                       : fmt::format("dt_safety {} x Rayleigh time", cfg.simulation.dt_safety)));
   log.line(
       fmt::format("  Rayleigh time of the smallest particle T_R = {:.4g} s "
                   "(dt_safety x T_R = {:.4g} s)",
                   step.rayleigh_time, step.dt_rayleigh));
   log.line(fmt::format(
-      "  Hertz collision time at impact_speed {:.4g} m/s t_c = {:.4g} s "
+      "  {} collision time at impact_speed {:.4g} m/s t_c = {:.4g} s "
       "(t_c / {:.0f} = {:.4g} s)",
-      cfg.simulation.impact_speed, step.hertz_time, scenario::kStepsPerCollision, step.dt_hertz));
+      step.collision_label(), cfg.simulation.impact_speed, step.hertz_time,
+      scenario::kStepsPerCollision, step.dt_hertz));
   if (step.explicit_dt && step.dt > std::min(step.dt_rayleigh, step.dt_hertz))
     log.line(
         fmt::format("  warning: the given dt exceeds both estimates' limit {:.4g} s; "
