@@ -52,6 +52,33 @@ std::vector<BadCase> bad_cases() {
        "expected c > 0"},
       {"NegativeFriction", with_mat(kMat + "friction = -0.1  # <-\n"), "material.friction",
        "expected mu >= 0"},
+      {"UnknownContactLaw", with_mat(kMat + "contact_law = \"hooke\"  # <-\n"),
+       "material.contact_law",
+       "\"hooke\" is not a contact law; use one of \"hertz_mindlin\", \"hooke_hysteresis\""},
+      {"KeyOfAnotherLaw", with_mat(kMat + "loading_stiffness = 1e5  # <-\n"),
+       "material.loading_stiffness",
+       "belongs to contact_law = \"hooke_hysteresis\"; this material uses \"hertz_mindlin\""},
+      {"HysteresisWithoutUnloading",
+       with_mat("[[material]]  # <-\nname = \"iron\"\ncontact_law = \"hooke_hysteresis\"\n"
+                "loading_stiffness = 1e5\n"),
+       "material.unloading_stiffness",
+       "is required with contact_law = \"hooke_hysteresis\" (k2 [N/m], k2 > 0)"},
+      {"HysteresisNegativeStiffness",
+       with_mat(kMat + "contact_law = \"hooke_hysteresis\"\nloading_stiffness = -1  # <-\n"
+                       "unloading_stiffness = 2e5\n"),
+       "material.loading_stiffness", "expected k1 > 0"},
+      {"HysteresisUnloadingSofter",
+       with_mat(kMat + "contact_law = \"hooke_hysteresis\"\nloading_stiffness = 2e5\n"
+                       "unloading_stiffness = 1e5  # <-\n"),
+       "material.unloading_stiffness", "expected unloading_stiffness >= loading_stiffness"},
+      {"HysteresisWithRestitution",
+       with_mat(kMat + "contact_law = \"hooke_hysteresis\"\nloading_stiffness = 1e5\n"
+                       "unloading_stiffness = 2e5\nrestitution = 0.5  # <-\n"),
+       "material.restitution", "its restitution follows from its stiffnesses"},
+      {"MaterialsOfTwoLaws",
+       with_mat(kMat + "[[material]]  # <-\nname = \"lead\"\ncontact_law = \"hooke_hysteresis\"\n"
+                       "loading_stiffness = 1e5\nunloading_stiffness = 2e5\n"),
+       "contact_law", "use different contact laws; name the law of their contacts"},
       {"DuplicateMaterial", with_mat(kMat + "[[material]]\nname = \"iron\"  # <-\n"),
        "material.name", "already defined"},
       {"MissingMaterial",

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "tdem/contact/contact_laws.hpp"
 #include "tdem/sim/simulation.hpp"
 #include "tdem/validation/scenes.hpp"
 #include "test_run_compare.hpp"
@@ -22,13 +23,21 @@ using namespace tdem;
 /// and close.
 // `variant`: the packing as it is (two materials, a few held particles on the floor), or
 // one of the kinds of packing that take the pair kernel's other paths
-enum class Packing { held_and_two_materials, free_two_materials, free_one_material };
+// (hysteretic: the two materials on the law hooke_hysteresis, held particles too)
+enum class Packing { held_and_two_materials, free_two_materials, free_one_material, hysteretic };
 
 Simulation<3> dense_packing(int threads, bool reference_kernel = false, bool more_walls = false,
                             Packing variant = Packing::held_and_two_materials) {
   Simulation<3> sim;
-  const int iron = sim.materials.add(validation::make_material("iron", 1e8, 0.29, 7800, 0.5, 0.3));
-  const int steel = sim.materials.add(validation::make_material("steel", 2e8, 0.3, 7850, 0.6, 0.4));
+  Material iron_m = validation::make_material("iron", 1e8, 0.29, 7800, 0.5, 0.3);
+  Material steel_m = validation::make_material("steel", 2e8, 0.3, 7850, 0.6, 0.4);
+  if (variant == Packing::hysteretic) {  // about as stiff as Hertz at these overlaps
+    for (Material* m : {&iron_m, &steel_m}) m->contact_law = *find_law("hooke_hysteresis");
+    iron_m.law_values = {5e3, 2e4, NAN, NAN, NAN, NAN};  // k1, k2 [N/m]
+    steel_m.law_values = {1e4, 2.5e4, 3e3, NAN, NAN, NAN};  // and k_t
+  }
+  const int iron = sim.materials.add(iron_m);
+  const int steel = sim.materials.add(steel_m);
   sim.materials.finalize(DampingModel::calibrated);
   const double a = 2.0e-3 * std::sqrt(2.0), r = 1.004e-3;  // neighbours 2 mm apart, 8 um overlap
   const int nx = 10, nz = 12;
@@ -45,7 +54,7 @@ Simulation<3> dense_packing(int threads, bool reference_kernel = false, bool mor
                                                 (i + k) % 3 == 0 && !one_material ? steel : iron,
                                                 300.0 + 400.0 * (k < 6) + 10.0 * u(rng));
         sim.particles.v[p] = Vec3{{0.05 * u(rng), 0.05 * u(rng), 0.05 * u(rng)}};
-        if (variant == Packing::held_and_two_materials) {
+        if (variant == Packing::held_and_two_materials || variant == Packing::hysteretic) {
           if (k == 0 && i % 4 == 0) sim.particles.flags[p] |= kFixedMotion;
         } else {  // spinning: the tangential law sees R_i w_i + R_j w_j
           sim.particles.w[p] = Vec3{{50.0 * u(rng), 50.0 * u(rng), 50.0 * u(rng)}};
@@ -128,6 +137,25 @@ TEST(Threading, VectorisedGatherMatchesTheScalarReference) {
       expect_same_run(reference, vectorised, 1e-9);
     }
     EXPECT_GT(reference.ledger().friction_heat, 0.0);  // the spins make the contacts slip
+  }
+}
+
+// The hysteretic law (one history column of its own, plastic work) through the vector
+// kernel against the scalar reference, on 1 and 2 threads; its plastic work becomes heat.
+TEST(Threading, HystereticLawVectorisedMatchesTheScalarReference) {
+  for (bool more_walls : {false, true}) {
+    Simulation<3> reference = dense_packing(1, true, more_walls, Packing::hysteretic);
+    reference.run(300);
+    for (int threads : {1, 2}) {
+      Simulation<3> vectorised = dense_packing(threads, false, more_walls, Packing::hysteretic);
+      vectorised.run(300);
+      expect_same_run(reference, vectorised, 1e-9);
+      EXPECT_NEAR(vectorised.ledger().plastic_heat, reference.ledger().plastic_heat,
+                  1e-9 * reference.ledger().plastic_heat);
+    }
+    EXPECT_GT(reference.ledger().plastic_heat, 0.0);
+    EXPECT_EQ(reference.ledger().cold_work, 0.0);  // (routing: all of it becomes heat)
+    EXPECT_LT(std::abs(reference.closure_error()), 1e-3 * reference.ledger().plastic_heat);
   }
 }
 

@@ -16,6 +16,9 @@
 //   kHistory    doubles of per-contact history the law keeps (<= kLawHistory), carried with
 //               the contact across list rebuilds, walls and checkpoints like the spring
 //   kKeys       its material keys (name, unit, range, default, how two materials combine)
+//   invalid_keys(values, key)
+//               a message when the keys' values (kKeys order, NaN: not given) do not go
+//               together (and the key to name), else empty
 //   constants(pair, values, law)
 //               fills the law's constants of a material pair (law[0 .. kLawConstants))
 //               from the pair's elastic constants and its keys' values
@@ -165,12 +168,14 @@ struct PairLane {
 /// Compile-time check of a law's interface (see the file comment).
 template <class L>
 concept ContactLaw = requires(PairLane<3>& c3, PairLane<2>& c2, const PairConstants& q,
-                              const PairParams& p, const double* values, double* law) {
+                              const PairParams& p, const double* values, double* law,
+                              int& key) {
   { L::kName } -> std::convertible_to<std::string_view>;
   { L::kHistory } -> std::convertible_to<int>;
   { L::kConstants } -> std::convertible_to<int>;
   L::kKeys;
   L::constants(p, values, law);
+  { L::invalid_keys(values, key) } -> std::convertible_to<std::string_view>;
   L::contact_radius(c3, q);
   L::contact_radius(c2, q);
   { L::kPlastic } -> std::convertible_to<bool>;

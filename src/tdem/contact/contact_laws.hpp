@@ -66,6 +66,12 @@ inline LawInfo law_info(int id) {
   });
 }
 
+/// law_id's message when the keys' values do not go together (and the key's index), else
+/// empty.
+inline std::string_view invalid_law_keys(int id, const double* values, int& key) {
+  return with_law(id, [&]<class Law>() { return Law::invalid_keys(values, key); });
+}
+
 /// The id of the law named `name`, if one is registered.
 inline std::optional<int> find_law(std::string_view name) {
   for (int id = 0; id < kLawCount; ++id)

@@ -22,6 +22,8 @@ struct HertzMindlinLaw {
   // c_n = -2 sqrt(5/6) beta sqrt(2 E*), c_t = -2 sqrt(5/6) beta sqrt(8 G*)
   enum : int { kE2, kG8, kCn, kCt };
 
+  static std::string_view invalid_keys(const double*, int&) { return {}; }
+
   static void constants(const PairParams& p, const double* /*values*/, double* law) {
     constexpr double kDampFactor = -1.8257418583505538;  // -2 sqrt(5/6)
     law[kE2] = 2.0 * p.e_star;

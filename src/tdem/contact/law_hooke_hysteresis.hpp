@@ -32,6 +32,16 @@ struct HookeHysteresisLaw {
   // constants: k1, k2, k_t [N/m], 1 - k1/k2 [-], 1 / (2 k2) [m/N]
   enum : int { kCk1, kCk2, kCkt, kCPlastic, kCHalfCompliance };
 
+  /// Relations between the keys' values (in kKeys order, NaN: not given): k2 >= k1. Returns
+  /// the message and sets key, or returns empty.
+  static std::string_view invalid_keys(const double* values, int& key) {
+    if (values[kK2] < values[kK1]) {  // (false when either is NaN)
+      key = kK2;
+      return "expected unloading_stiffness >= loading_stiffness (e = sqrt(k1/k2) <= 1)";
+    }
+    return {};
+  }
+
   /// values: k1, k2, k_t in kKeys order (k_t < 0: not given).
   static void constants(const PairParams&, const double* values, double* law) {
     const double k1 = values[kK1], k2 = values[kK2];
@@ -62,8 +72,9 @@ struct HookeHysteresisLaw {
     c.f_n = f_elastic;
     c.f_elastic = f_elastic;
     c.f_nd = 0.0;
-    // W_p(delta_max) = k1 delta_max^2 (1 - k1/k2) / 2, booked as delta_max grows
-    c.plastic = 0.5 * k1 * plastic_ratio * (max_new * max_new - max_old * max_old);
+    // W_p(delta_max) = k1 delta_max^2 (1 - k1/k2) / 2, booked as delta_max grows (as a
+    // product with max_new - max_old: exactly 0 while delta_max stays, with FMA contraction too)
+    c.plastic = 0.5 * k1 * plastic_ratio * ((max_new - max_old) * (max_new + max_old));
     c.law_history[0] = max_new;
   }
 

@@ -68,6 +68,9 @@ std::optional<int> read_contact_law(TableReader& r, bool pair,
       r.fail(name, fmt::format("is required with contact_law = \"{}\" ({} [{}], {})", info.name,
                                key.symbol, key.unit, key_range(key).describe()));
   }
+  int bad = -1;
+  if (const std::string_view why = invalid_law_keys(id, values.data(), bad); !why.empty())
+    r.fail(std::string(info.keys[bad].name), std::string(why));
   return law;
 }
 

@@ -38,6 +38,7 @@ const std::vector<Case>& all_cases() {
   static const std::vector<Case> cases = [] {
     std::vector<Case> c;
     register_mechanics_cases(c);
+    register_plastic_cases(c);
     register_thermal_cases(c);
     register_relaxation_cases(c);
     return c;

@@ -1,5 +1,5 @@
 #pragma once
-// Built-in verification cases (MODEL.md §7): each runs a small simulation with an exact or
+// Built-in verification cases (docs/MODEL.md §7): each runs a small simulation with an exact or
 // analytic answer and returns rows comparing the two. `tdem validate` prints them and the
 // test suite asserts them, so both run the same code.
 #include <functional>
@@ -44,6 +44,7 @@ const Case* find_case(const std::string& name);
 
 // Case groups (each in its own file).
 void register_mechanics_cases(std::vector<Case>& cases);
+void register_plastic_cases(std::vector<Case>& cases);
 void register_thermal_cases(std::vector<Case>& cases);
 void register_relaxation_cases(std::vector<Case>& cases);
 
