@@ -243,10 +243,10 @@ void RunObserver<D>::stage_end(const StageConfig& stage, const Simulation<D>& si
   m_summary.stages.push_back(st);
   std::string line = fmt::format(
       "stage {} ended at t = {:.6g} s ({}): {} {} in {}; friction heat {:.4g} J, damping heat "
-      "{:.4g} J",
+      "{:.4g} J, plastic heat {:.4g} J",
       stage.name, result.end_time, result.end_reason, result.steps,
       stage.kind == StageKind::relax ? "solver steps" : "steps", format_duration(st.wall_clock),
-      result.friction_heat, result.damping_heat);
+      result.friction_heat, result.damping_heat, result.plastic_heat);
   if (stage.kind == StageKind::impact)
     line += fmt::format(", hammer peak force {:.4g} N", result.hammer_peak_force);
   if (stage.kind == StageKind::relax)
@@ -273,6 +273,7 @@ void RunObserver<D>::abort_stage(const Simulation<D>& sim, const std::string& re
   const EnergyLedger now = sim.ledger();
   r.friction_heat = now.friction_heat - m_ledger_at_begin.friction_heat;
   r.damping_heat = now.damping_heat - m_ledger_at_begin.damping_heat;
+  r.plastic_heat = now.plastic_heat - m_ledger_at_begin.plastic_heat;
   r.closure_error = sim.closure_error();
   st.solid_fraction = solid_fraction(sim, m_schedule.measure_box);
   st.coordination = coordination_number(sim);

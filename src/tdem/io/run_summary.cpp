@@ -33,6 +33,7 @@ nlohmann::ordered_json stage_json(const StageSummary& st) {
           {"end_reason", r.end_reason},
           {"friction_heat", number(r.friction_heat)},
           {"damping_heat", number(r.damping_heat)},
+          {"plastic_heat", number(r.plastic_heat)},
           {"hammer_peak_force", number(r.hammer_peak_force)},
           {"closure_error", number(r.closure_error)},
           {"reequilibrations", r.reequilibrations},
@@ -99,7 +100,9 @@ std::string summary_json(const RunSummary& s) {
   j["relative_closure_error"] = number(s.relative_closure_error());
   j["heat_generated"] = {{"friction", number(s.ledger.friction_heat)},
                          {"damping", number(s.ledger.damping_heat)},
-                         {"total", number(s.ledger.friction_heat + s.ledger.damping_heat)}};
+                         {"plastic", number(s.ledger.plastic_heat)},
+                         {"total", number(s.ledger.friction_heat + s.ledger.damping_heat +
+                                          s.ledger.plastic_heat)}};
   j["solid_fraction"] = number(s.solid_fraction);
   j["coordination"] = number(s.coordination);
   j["heat_capacity"] = number(s.heat_capacity);

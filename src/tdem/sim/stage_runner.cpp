@@ -414,6 +414,7 @@ bool run_stage(const StageConfig& stage, Simulation<D>& sim, StageObserver<D>& o
   pr.result.end_time = sim.time();
   pr.result.friction_heat = after.friction_heat - pr.before.friction_heat;
   pr.result.damping_heat = after.damping_heat - pr.before.damping_heat;
+  pr.result.plastic_heat = after.plastic_heat - pr.before.plastic_heat;
   pr.result.closure_error = sim.closure_error();
   result = pr.result;
   observer.stage_end(stage, sim, result);

@@ -21,6 +21,7 @@ struct StageResult {
   std::string end_reason;                   ///< why it ended ("quiet", "duration", "time cap", ...)
   double friction_heat = 0.0;               ///< frictional heat generated in the stage [J]
   double damping_heat = 0.0;                ///< damping heat generated in the stage [J]
+  double plastic_heat = 0.0;                ///< heat of plastic work generated in the stage [J]
   double hammer_peak_force = 0.0;           ///< impact: largest hammer force [N]
   double closure_error = 0.0;               ///< ledger closure error at the end of the stage [J]
   int reequilibrations = 0;                 ///< relax: mechanical re-equilibrations run
@@ -28,7 +29,7 @@ struct StageResult {
   template <class Archive>
   void persist(Archive& ar) {
     ar(name, kind, start_time, end_time, steps, solver_iterations, end_reason, friction_heat,
-       damping_heat, hammer_peak_force, closure_error, reequilibrations);
+       damping_heat, plastic_heat, hammer_peak_force, closure_error, reequilibrations);
   }
 };
 

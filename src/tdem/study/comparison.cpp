@@ -75,7 +75,7 @@ SystemMetrics metrics_of(const SystemRun& run) {
   }
   for (std::size_t k = 0; k < s.stages.size(); ++k) {
     const StageResult& r = s.stages[k].result;
-    const double heat = r.friction_heat + r.damping_heat;
+    const double heat = r.friction_heat + r.damping_heat + r.plastic_heat;
     if (first >= 0 && static_cast<int>(k) < first)
       m.fill_heat += heat;
     else if (first >= 0 || r.kind != StageKind::fill)
