@@ -51,10 +51,14 @@ std::string time_step_line(const scenario::ScenarioConfig& cfg,
       : step.limited_by == "hertz"
           ? fmt::format("automatic, {} collision time / 50", step.collision_label())
           : fmt::format("automatic, dt_safety {} x Rayleigh time", cfg.simulation.dt_safety);
+  // (no Rayleigh time when no particle is on the Hertz-Mindlin law)
+  const std::string rayleigh = std::isfinite(step.rayleigh_time)
+                                   ? fmt::format("T_R = {:.4g} s, ", step.rayleigh_time)
+                                   : std::string();
   return fmt::format(
-      "time step dt = {:.4g} s ({}); stable limit {:.4g} s = min(T_R = {:.4g} s, t_c / {:.0f} "
-      "= {:.4g} s at impact_speed {:.4g} m/s), dt / limit = {:.3g}",
-      step.dt, origin, step.critical_dt, step.rayleigh_time, scenario::kMinStepsPerCollision,
+      "time step dt = {:.4g} s ({}); stable limit {:.4g} s = min({}t_c / {:.0f} = {:.4g} s at "
+      "impact_speed {:.4g} m/s), dt / limit = {:.3g}",
+      step.dt, origin, step.critical_dt, rayleigh, scenario::kMinStepsPerCollision,
       step.hertz_time / scenario::kMinStepsPerCollision, cfg.simulation.impact_speed,
       step.dt / step.critical_dt);
 }

@@ -122,7 +122,8 @@ TEST(CheckCommand, EmbeddedDefaultAndExamplesPass) {
   fs::create_directories(dir.file("work"));
   EXPECT_EQ(tdem_in(dir, "check"), 0) << output(dir);
   EXPECT_NE(output(dir).find("800 particles"), std::string::npos) << output(dir);
-  for (const char* example : {"die_fill_3d.toml", "settling_2d.toml"}) {
+  for (const char* example :
+       {"die_fill_3d.toml", "settling_2d.toml", "hysteretic_settling_3d.toml"}) {
     const std::string path = std::string(TDEM_SOURCE_DIR) + "/examples/" + example;
     EXPECT_EQ(tdem_in(dir, "check \"" + path + "\""), 0) << output(dir);
   }

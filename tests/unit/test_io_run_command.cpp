@@ -7,6 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "test_scenario_helpers.hpp"
@@ -145,6 +148,40 @@ TEST(RunCommand, WritesTheRunFolderAndRefusesToOverwriteIt) {
   EXPECT_EQ(fs::last_write_time(fs::path(out) / "summary.json"), stamp);
   // with --force: replaced
   EXPECT_EQ(tdem_run(dir, "run \"" + scenario + "\" --out \"" + out + "\" --force"), 0)
+      << output(dir);
+}
+
+// The hysteretic-law example end to end: its plastic work is heat in the ledger, in
+// energy.csv and in summary.json, and scenario.resolved.toml reads back.
+TEST(RunCommand, HystereticExampleBooksPlasticHeat) {
+  ScratchDir dir;
+  const std::string out = dir.file("hyst");
+  const std::string example =
+      std::string(TDEM_SOURCE_DIR) + "/examples/hysteretic_settling_3d.toml";
+  ASSERT_EQ(tdem_run(dir, "run \"" + example + "\" --out \"" + out + "\""), 0) << output(dir);
+  const nlohmann::json s = read_summary(out);
+  const double plastic = s["heat_generated"]["plastic"].get<double>();
+  EXPECT_GT(plastic, 0.0);
+  EXPECT_DOUBLE_EQ(s["ledger"]["plastic_heat"].get<double>(), plastic);
+  EXPECT_EQ(s["ledger"]["cold_work"].get<double>(), 0.0);  // (all of it becomes heat)
+  EXPECT_NEAR(s["heat_generated"]["total"].get<double>(),
+              plastic + s["heat_generated"]["friction"].get<double>(), 1e-12 * plastic);
+  EXPECT_LT(std::abs(s["relative_closure_error"].get<double>()), 1e-6);
+  // energy.csv's last row carries the same plastic heat
+  std::ifstream csv((fs::path(out) / "energy.csv").string());
+  std::string header, line, last;
+  std::getline(csv, header);
+  while (std::getline(csv, line)) last = line;
+  std::vector<std::string> names, values;
+  for (auto* v : {&header, &last}) {
+    std::stringstream ss(*v);
+    for (std::string f; std::getline(ss, f, ',');) (v == &header ? names : values).push_back(f);
+  }
+  const auto col = std::find(names.begin(), names.end(), "plastic_heat") - names.begin();
+  ASSERT_LT(static_cast<std::size_t>(col), values.size()) << header;
+  EXPECT_NEAR(std::stod(values[col]), plastic, 1e-9 * plastic);
+  EXPECT_EQ(tdem_run(dir, "check \"" + (fs::path(out) / "scenario.resolved.toml").string() + "\""),
+            0)
       << output(dir);
 }
 
