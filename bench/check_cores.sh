@@ -2,9 +2,10 @@
 # Do this machine's two cores compute independently? Runs two micro-benchmarks of
 # bench_contact_kernel alone on core 0, alone on core 1, then one copy on each core at the
 # same time, and prints how much each core slows down when the other one works too:
-#   - the vectorised contact law on one chunk in L1 (evaluate_chunks<3>/64: floating-point
-#     bound, what most of a tdem step is);
-#   - the scalar law (evaluate_contacts<3>/16384/1: latency bound, like LIGGGHTS' kernels).
+#   - the vectorised contact law on one chunk in L1 (evaluate_chunks<HertzMindlinLaw, 3>/64:
+#     floating-point bound, what most of a tdem step is);
+#   - the scalar law (evaluate_lanes<HertzMindlinLaw, 3>/16384: latency bound, like
+#     LIGGGHTS' kernels).
 # Two independent cores give ~1.0 for both. Two hyper-threads of one physical core (which a
 # VM's two vCPUs can be, without the guest being told: lscpu then shows 1 thread per core)
 # give ~2 for the vector law (both copies share one core's floating-point units) and less
@@ -28,8 +29,8 @@ ns() {  # ns per contact of one benchmark on core $2
   taskset -c "$2" "$BIN" --benchmark_filter="^$1\$" --benchmark_min_time=2 2>/dev/null |
     sed -n 's/.*ns_per_contact=\([0-9.]*\)ns.*/\1/p'
 }
-printf '%-30s %18s %18s %16s\n' "benchmark" "alone 0 / 1 [ns]" "both 0 / 1 [ns]" "slowdown 0 / 1"
-for b in 'evaluate_chunks<3>/64' 'evaluate_contacts<3>/16384/1'; do
+printf '%-44s %18s %18s %16s\n' "benchmark" "alone 0 / 1 [ns]" "both 0 / 1 [ns]" "slowdown 0 / 1"
+for b in 'evaluate_chunks<HertzMindlinLaw, 3>/64' 'evaluate_lanes<HertzMindlinLaw, 3>/16384'; do
   alone0=$(ns "$b" 0)
   alone1=$(ns "$b" 1)
   ns "$b" 1 >/tmp/tdem_check_cores.$$ &
@@ -40,7 +41,7 @@ for b in 'evaluate_chunks<3>/64' 'evaluate_contacts<3>/16384/1'; do
   python3 - "$b" "$alone0" "$alone1" "$both0" "$both1" <<'PY'
 import sys
 b, a0, a1, b0, b1 = sys.argv[1], *map(float, sys.argv[2:])
-print(f"{b:<30} {a0:8.2f} / {a1:7.2f} {b0:8.2f} / {b1:7.2f} {b0 / a0:9.2f} / {b1 / a1:4.2f}")
+print(f"{b:<44} {a0:8.2f} / {a1:7.2f} {b0:8.2f} / {b1:7.2f} {b0 / a0:9.2f} / {b1 / a1:4.2f}")
 PY
 done
 pass_ns() {  # ns per particle of the records-like pass on $1 threads
