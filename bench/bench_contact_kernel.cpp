@@ -25,8 +25,8 @@ tdem::PairConstants law_constants() {
   m.friction = 0.3;
   m.conductivity = 80.0;
   m.contact_law = *tdem::find_law(Law::kName);
-  m.law_values[0] = 3e6;   // loading_stiffness [N/m] (hooke_hysteresis)
-  m.law_values[1] = 1.2e7; // unloading_stiffness [N/m]
+  m.law_values[0] = 3e6;    // loading_stiffness [N/m] (hooke_hysteresis)
+  m.law_values[1] = 1.2e7;  // unloading_stiffness [N/m]
   tdem::MaterialTable table;
   table.add(m);
   table.finalize(tdem::DampingModel::calibrated);

@@ -32,18 +32,18 @@ struct ContactInput {
 /// What one evaluation produces.
 template <int D>
 struct ContactOutput {
-  Vec<D> force;          ///< force on i [N]; j receives -force
-  Spin<D> torque_i;      ///< torque on i [N m]
-  Spin<D> torque_j;      ///< torque on j [N m]
-  double conductance;    ///< H = 2 k_ij a [W/K]
-  double slip_heat;      ///< energy removed by Coulomb slip in this step [J]
-  double damping_work;   ///< energy removed by viscous damping in this step [J]
+  Vec<D> force;         ///< force on i [N]; j receives -force
+  Spin<D> torque_i;     ///< torque on i [N m]
+  Spin<D> torque_j;     ///< torque on j [N m]
+  double conductance;   ///< H = 2 k_ij a [W/K]
+  double slip_heat;     ///< energy removed by Coulomb slip in this step [J]
+  double damping_work;  ///< energy removed by viscous damping in this step [J]
   /// tangential work not stored in the spring during stick: the incremental Mindlin spring
   /// gains or loses energy when its stiffness changes with the contact radius [J]
   double stiffness_work;
-  double rolling_work;   ///< energy removed by rolling resistance in this step [J]
-  double elastic_energy; ///< stored normal + tangential elastic energy after the step [J]
-  double normal_force;   ///< F_n >= 0 [N]
+  double rolling_work;    ///< energy removed by rolling resistance in this step [J]
+  double elastic_energy;  ///< stored normal + tangential elastic energy after the step [J]
+  double normal_force;    ///< F_n >= 0 [N]
 };
 
 /// Tangential relative velocity of the contact points [m/s].
@@ -69,9 +69,11 @@ struct DampingConstants {
 /// booked over the step with the trapezoidal rule: half from the previous step's forces,
 /// half from this step's, both times this step's relative displacement.
 template <int D>
-[[gnu::always_inline]] inline ContactOutput<D> evaluate_contact(
-    const ContactInput<D>& in, const PairParams& p, const DampingConstants& dc,
-    const ContactOptions& opt, ContactHistory<D>& h, double dt) {
+[[gnu::always_inline]] inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in,
+                                                                const PairParams& p,
+                                                                const DampingConstants& dc,
+                                                                const ContactOptions& opt,
+                                                                ContactHistory<D>& h, double dt) {
   // the previous step's spring force and energy, before the spring moves on
   const Vec<D> spring_force_old = h.spring_force();
   const double spring_energy_old = h.spring_energy();
@@ -79,15 +81,15 @@ template <int D>
   ContactOutput<D> out{};
   const Vec<D>& n = in.n;
   const double a = std::sqrt(in.r_eff * in.delta);  // contact radius [m]
-  const double s_n = 2.0 * p.e_star * a;             // normal stiffness [N/m]
-  const double s_t = 8.0 * p.g_star * a;             // tangential stiffness [N/m]
+  const double s_n = 2.0 * p.e_star * a;            // normal stiffness [N/m]
+  const double s_t = 8.0 * p.g_star * a;            // tangential stiffness [N/m]
   // gamma = -2 sqrt(5/6) beta sqrt(s m*), with s_n = 2 E* a and s_t = 8 G* a
   const double sqrt_am = std::sqrt(a * in.m_eff);
   const double gamma_n = dc.c_n * sqrt_am;
   const double gamma_t = dc.c_t * sqrt_am;
 
   // Normal: Hertz spring plus dashpot, no attraction.
-  const double delta_dot = dot(in.v_rel, n);  // > 0 while approaching
+  const double delta_dot = dot(in.v_rel, n);              // > 0 while approaching
   const double f_elastic = (2.0 / 3.0) * s_n * in.delta;  // = 4/3 E* sqrt(R*) delta^1.5
   double f_n = f_elastic + gamma_n * delta_dot;
   if (f_n < 0.0) f_n = 0.0;
@@ -149,7 +151,8 @@ template <int D>
     if (w_len > 0.0 && dt > 0.0) {
       // constant torque mu_r R* F_n against the relative spin, but never more than stops it
       // within this step (a larger torque would reverse it and chatter, feeding energy in)
-      const double torque = std::min(p.rolling_friction * in.r_eff * f_n, 0.5 * in.i_eff * w_len / dt);
+      const double torque =
+          std::min(p.rolling_friction * in.r_eff * f_n, 0.5 * in.i_eff * w_len / dt);
       const auto tau = (-torque / w_len) * w_rel;
       out.torque_i += tau;
       out.torque_j -= tau;
@@ -181,8 +184,8 @@ template <int D>
 inline void release_contact(const ContactInput<D>& in, ContactHistory<D>& h, double dt,
                             double& damping_work, double& stiffness_work) {
   const Vec<D> v_t = tangential_velocity(in);
-  damping_work = 0.5 * h.normal_damping * dot(in.v_rel, in.n) * dt -
-                 0.5 * dot(h.tangential_damping, v_t) * dt;
+  damping_work =
+      0.5 * h.normal_damping * dot(in.v_rel, in.n) * dt - 0.5 * dot(h.tangential_damping, v_t) * dt;
   stiffness_work = -0.5 * dot(h.spring_force(), v_t) * dt + h.spring_energy();
   h = ContactHistory<D>{};
 }

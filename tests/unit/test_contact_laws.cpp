@@ -171,14 +171,14 @@ TEST(ContactLaws, HysteresisLoadsOnK1AndUnloadsOnK2) {
   const std::vector<double> path = {1e-6, 2e-6, 1.9e-6, 1.6e-6, 1.4e-6, 1.9e-6, 2e-6, 3e-6};
   const HystereticPath r = drive_hysteretic(path, k1, k2);
   const double d0 = 0.75 * 2e-6;
-  EXPECT_NEAR(r.force[0], k1 * 1e-6, 1e-12);  // loading
-  EXPECT_NEAR(r.force[1], k1 * 2e-6, 1e-12);             // loading to delta_max = 2 um
-  EXPECT_NEAR(r.force[2], k2 * (1.9e-6 - d0), 1e-12);    // unloading on k2
+  EXPECT_NEAR(r.force[0], k1 * 1e-6, 1e-12);           // loading
+  EXPECT_NEAR(r.force[1], k1 * 2e-6, 1e-12);           // loading to delta_max = 2 um
+  EXPECT_NEAR(r.force[2], k2 * (1.9e-6 - d0), 1e-12);  // unloading on k2
   EXPECT_NEAR(r.force[3], k2 * (1.6e-6 - d0), 1e-12);
-  EXPECT_EQ(r.force[4], 0.0);                            // below delta_0: no force
-  EXPECT_NEAR(r.force[5], k2 * (1.9e-6 - d0), 1e-12);    // reloading on the same line
-  EXPECT_NEAR(r.force[6], k1 * 2e-6, 1e-12);             // back on k1 at delta_max
-  EXPECT_NEAR(r.force[7], k1 * 3e-6, 1e-12);             // loading further
+  EXPECT_EQ(r.force[4], 0.0);                          // below delta_0: no force
+  EXPECT_NEAR(r.force[5], k2 * (1.9e-6 - d0), 1e-12);  // reloading on the same line
+  EXPECT_NEAR(r.force[6], k1 * 2e-6, 1e-12);           // back on k1 at delta_max
+  EXPECT_NEAR(r.force[7], k1 * 3e-6, 1e-12);           // loading further
   // plastic work only while delta_max grows (the overlap comes from a centre distance of
   // 2 mm: round-off of 1e-19 m); the total is k1 dmax^2 (1 - k1/k2) / 2
   EXPECT_EQ(r.plastic[2] + r.plastic[3] + r.plastic[4] + r.plastic[5], 0.0);

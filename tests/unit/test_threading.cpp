@@ -33,7 +33,7 @@ Simulation<3> dense_packing(int threads, bool reference_kernel = false, bool mor
   Material steel_m = validation::make_material("steel", 2e8, 0.3, 7850, 0.6, 0.4);
   if (variant == Packing::hysteretic) {  // about as stiff as Hertz at these overlaps
     for (Material* m : {&iron_m, &steel_m}) m->contact_law = *find_law("hooke_hysteresis");
-    iron_m.law_values = {5e3, 2e4, NAN, NAN, NAN, NAN};  // k1, k2 [N/m]
+    iron_m.law_values = {5e3, 2e4, NAN, NAN, NAN, NAN};     // k1, k2 [N/m]
     steel_m.law_values = {1e4, 2.5e4, 3e3, NAN, NAN, NAN};  // and k_t
   }
   const int iron = sim.materials.add(iron_m);

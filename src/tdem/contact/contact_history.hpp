@@ -20,11 +20,11 @@ namespace tdem {
 
 template <int D>
 struct ContactHistory {
-  Vec<D> xi{};                  ///< tangential spring displacement [m]
-  double stiffness = 0.0;       ///< tangential stiffness s_t of the previous step [N/m]
-  Vec<D> tangential_damping{};  ///< tangential dashpot force on i, previous step [N]
-  double normal_damping = 0.0;  ///< normal dashpot force (repulsive > 0), previous step [N]
-  double law[kLawHistory] = {}; ///< the contact law's own history (its kHistory first)
+  Vec<D> xi{};                   ///< tangential spring displacement [m]
+  double stiffness = 0.0;        ///< tangential stiffness s_t of the previous step [N/m]
+  Vec<D> tangential_damping{};   ///< tangential dashpot force on i, previous step [N]
+  double normal_damping = 0.0;   ///< normal dashpot force (repulsive > 0), previous step [N]
+  double law[kLawHistory] = {};  ///< the contact law's own history (its kHistory first)
 
   /// Tangential spring force on i of the previous step [N].
   Vec<D> spring_force() const { return -stiffness * xi; }

@@ -67,19 +67,18 @@ struct ContactOptions {
 /// Constants of one material pair as the kernels use them: the law's own, and the
 /// friction, conduction and heat sharing that every law shares.
 struct PairConstants {
-  double law[kLawConstants] = {};  ///< the law's (its constants())
-  double friction = 0.0;           ///< mu [-]
-  double conductance_factor = 0.0; ///< H = conductance_factor a_c: 2 k_ij a_real / a [W/(m K)]
-  double heat_share_i = 0.5;       ///< share of the dissipated heat that goes to i [-]
-  double rolling_friction = 0.0;   ///< mu_r [-] (the reference kernel's rolling resistance)
+  double law[kLawConstants] = {};   ///< the law's (its constants())
+  double friction = 0.0;            ///< mu [-]
+  double conductance_factor = 0.0;  ///< H = conductance_factor a_c: 2 k_ij a_real / a [W/(m K)]
+  double heat_share_i = 0.5;        ///< share of the dissipated heat that goes to i [-]
+  double rolling_friction = 0.0;    ///< mu_r [-] (the reference kernel's rolling resistance)
 
   /// The kernels' constants of a material pair under the run's options.
   static PairConstants of(const PairParams& p, const ContactOptions& opt) {
     PairConstants q;
     for (int c = 0; c < kLawConstants; ++c) q.law[c] = p.law_constants[c];
     q.friction = p.friction;
-    q.conductance_factor =
-        opt.conduction ? 2.0 * p.conductivity * opt.contact_radius_factor : 0.0;
+    q.conductance_factor = opt.conduction ? 2.0 * p.conductivity * opt.contact_radius_factor : 0.0;
     q.heat_share_i = p.heat_share_i;
     q.rolling_friction = p.rolling_friction;
     return q;
@@ -94,10 +93,10 @@ enum class KeyCombination {
 
 /// A material key that a law declares.
 struct LawKey {
-  std::string_view name;   ///< TOML key in [[material]] / [[material_pair]]
-  std::string_view unit;   ///< for messages and docs
-  std::string_view symbol; ///< for messages ("k1")
-  double lo = 0.0;         ///< accepted range: lo < value (lo_open) or lo <= value
+  std::string_view name;    ///< TOML key in [[material]] / [[material_pair]]
+  std::string_view unit;    ///< for messages and docs
+  std::string_view symbol;  ///< for messages ("k1")
+  double lo = 0.0;          ///< accepted range: lo < value (lo_open) or lo <= value
   bool lo_open = true;
   double hi = std::numeric_limits<double>::infinity();  ///< value <= hi
   /// default when no material sets it; NaN: required
@@ -120,17 +119,17 @@ struct PairLane {
   double m_num;       ///< m* = m_num / m_den [kg^2]
   double m_den;       ///< [kg]
   // history: the tangential spring (the kernel's) and the law's own
-  double xi[D];                  ///< tangential spring [m]
-  double stiffness;              ///< s_t of the previous step [N/m]
-  double tangential_damping[D];  ///< [N]
-  double normal_damping;         ///< [N]
+  double xi[D];                     ///< tangential spring [m]
+  double stiffness;                 ///< s_t of the previous step [N/m]
+  double tangential_damping[D];     ///< [N]
+  double normal_damping;            ///< [N]
   double law_history[kLawHistory];  ///< the law's (its kHistory first entries)
   // the geometry (pair_lane_geometry)
-  double dist2;   ///< |d|^2 [m^2]: the pair touches when dist2 < (R_i + R_j)^2
-  double n[D];    ///< unit normal from i to j [-]
-  double delta;   ///< overlap [m]
-  double r_eff;   ///< R* [m]
-  double m_eff;   ///< m* [kg]
+  double dist2;  ///< |d|^2 [m^2]: the pair touches when dist2 < (R_i + R_j)^2
+  double n[D];   ///< unit normal from i to j [-]
+  double delta;  ///< overlap [m]
+  double r_eff;  ///< R* [m]
+  double m_eff;  ///< m* [kg]
   // the law's contact radius (Law::contact_radius)
   double a_c;  ///< contact radius [m]: 0 when apart
   double aux;  ///< the law's scratch value from contact_radius to normal
@@ -168,8 +167,7 @@ struct PairLane {
 /// Compile-time check of a law's interface (see the file comment).
 template <class L>
 concept ContactLaw = requires(PairLane<3>& c3, PairLane<2>& c2, const PairConstants& q,
-                              const PairParams& p, const double* values, double* law,
-                              int& key) {
+                              const PairParams& p, const double* values, double* law, int& key) {
   { L::kName } -> std::convertible_to<std::string_view>;
   { L::kHistory } -> std::convertible_to<int>;
   { L::kConstants } -> std::convertible_to<int>;
@@ -186,8 +184,9 @@ concept ContactLaw = requires(PairLane<3>& c3, PairLane<2>& c2, const PairConsta
   L::normal_energy(c3, q);
   L::normal_energy(c2, q);
   { L::collision_time(1.0, 1.0, 1.0, q) } -> std::convertible_to<double>;
-} && (L::kHistory >= 0 && L::kHistory <= kLawHistory && L::kConstants <= kLawConstants &&
-     L::kKeys.size() <= kLawKeys);
+}
+&&(L::kHistory >= 0 && L::kHistory <= kLawHistory && L::kConstants <= kLawConstants &&
+   L::kKeys.size() <= kLawKeys);
 
 /// The causes of dissipation a contact books, and the share of each that becomes heat
 /// (the routing table). What does not become heat goes to the cause's own account.

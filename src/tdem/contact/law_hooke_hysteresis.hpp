@@ -21,13 +21,13 @@ struct HookeHysteresisLaw {
   static constexpr int kConstants = 5;
   static constexpr int kHistory = 1;  // delta_max [m]
   static constexpr bool kPlastic = true;
-  enum : int { kK1, kK2, kKt };       // the keys, in this order
+  enum : int { kK1, kK2, kKt };  // the keys, in this order
   static constexpr std::array<LawKey, 3> kKeys{{
       {"loading_stiffness", "N/m", "k1", 0.0, true},
       {"unloading_stiffness", "N/m", "k2", 0.0, true},
       // NaN fallback handled in constants(): 2/7 k1 (equal normal and tangential periods)
-      {"tangential_stiffness", "N/m", "k_t", 0.0, false,
-       std::numeric_limits<double>::infinity(), -1.0},
+      {"tangential_stiffness", "N/m", "k_t", 0.0, false, std::numeric_limits<double>::infinity(),
+       -1.0},
   }};
   // constants: k1, k2, k_t [N/m], 1 - k1/k2 [-], 1 / (2 k2) [m/N]
   enum : int { kCk1, kCk2, kCkt, kCPlastic, kCHalfCompliance };

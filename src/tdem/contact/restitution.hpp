@@ -1,6 +1,6 @@
 #pragma once
 // Mapping between the restitution coefficient e and the damping parameter beta of the
-// Hertz + viscous contact (MODEL.md §3).
+// Hertz + viscous contact (docs/MODEL.md §3).
 
 namespace tdem {
 

@@ -1,5 +1,5 @@
 #pragma once
-// probes.csv and the log-law analysis of the probe series (MODEL.md §6). A probe's members
+// probes.csv and the log-law analysis of the probe series (docs/MODEL.md §6). A probe's members
 // are chosen afresh at the start of every stage (fill moves the particles); its
 // temperature is the heat-capacity-weighted mean over them, counting heat that has been
 // generated but not yet applied.

@@ -98,11 +98,11 @@ std::string summary_json(const RunSummary& s) {
   j["closure_error"] = number(s.closure_error);
   j["energy_scale"] = number(s.energy_scale);
   j["relative_closure_error"] = number(s.relative_closure_error());
-  j["heat_generated"] = {{"friction", number(s.ledger.friction_heat)},
-                         {"damping", number(s.ledger.damping_heat)},
-                         {"plastic", number(s.ledger.plastic_heat)},
-                         {"total", number(s.ledger.friction_heat + s.ledger.damping_heat +
-                                          s.ledger.plastic_heat)}};
+  j["heat_generated"] = {
+      {"friction", number(s.ledger.friction_heat)},
+      {"damping", number(s.ledger.damping_heat)},
+      {"plastic", number(s.ledger.plastic_heat)},
+      {"total", number(s.ledger.friction_heat + s.ledger.damping_heat + s.ledger.plastic_heat)}};
   j["solid_fraction"] = number(s.solid_fraction);
   j["coordination"] = number(s.coordination);
   j["heat_capacity"] = number(s.heat_capacity);

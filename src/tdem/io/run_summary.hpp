@@ -48,7 +48,7 @@ struct StageSummary {
   }
 };
 
-/// One probe and its log-law fit dT = A ln t + B (MODEL.md §6).
+/// One probe and its log-law fit dT = A ln t + B (docs/MODEL.md §6).
 struct ProbeSummary {
   std::string name;
   std::string kind;                   ///< "point" or "box"

@@ -9,7 +9,9 @@
 
 namespace tdem::scenario {
 
-std::string contact_law_choices() { return law_names(); }
+std::string contact_law_choices() {
+  return law_names();
+}
 
 namespace {
 

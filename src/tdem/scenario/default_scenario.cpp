@@ -10,7 +10,7 @@ namespace {
 // so the compact stays compressed; then 2000 s of heat flow through the frozen contact
 // network, recorded by four probes at fixed heights. About 15 s of wall clock.
 //
-// Modelling choices (MODEL.md §2-5):
+// Modelling choices (docs/MODEL.md §2-5):
 // - "dense disk elements" (the paper): mass_model_2d = "cylinder", thickness 1 mm, so a
 //   disk's mass is pi R^2 t rho and equal solid area means equal mass;
 // - E is softened 200x (1 GPa instead of 200 GPa) so that the Hertz-limited step stays near

@@ -111,7 +111,7 @@ struct ParticleBlockConfig {
   RadiusDistributionKind distribution = RadiusDistributionKind::uniform;
   double radius_mean = 0.0;  ///< normal: mean radius; lognormal: median radius [m]
   double radius_sd = 0.0;    ///< normal: standard deviation [m]; lognormal: sd of ln R [-]
-  long attempts = 1000;                       ///< attempts per particle before giving up
+  long attempts = 1000;      ///< attempts per particle before giving up
 };
 
 struct RegionConfig {
@@ -121,7 +121,7 @@ struct RegionConfig {
   int line = 0;
 };
 
-/// A [[probe]]: a point, or a box whose particle centres it averages (MODEL.md §6).
+/// A [[probe]]: a point, or a box whose particle centres it averages (docs/MODEL.md §6).
 struct ProbeConfig {
   std::string name;
   bool box = false;

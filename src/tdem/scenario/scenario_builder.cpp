@@ -1,13 +1,12 @@
 #include "tdem/scenario/scenario_builder.hpp"
 
-#include "tdem/contact/contact_laws.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
+#include "tdem/contact/contact_laws.hpp"
 #include "tdem/neighbor/spatial_order.hpp"
 #include "tdem/sim/time_step.hpp"
 
@@ -54,9 +53,8 @@ TimeStepChoice choose_time_step(const Scenario& s) {
   auto collision = [&](int a, int b, double m_eff, double r_eff) {
     const PairParams& pp = table.pair(a, b);
     const PairConstants q = PairConstants::of(pp, ContactOptions{});
-    const double t = with_law(pp.law, [&]<class Law>() {
-      return Law::collision_time(m_eff, r_eff, v0, q);
-    });
+    const double t =
+        with_law(pp.law, [&]<class Law>() { return Law::collision_time(m_eff, r_eff, v0, q); });
     if (t < c.hertz_time) {
       c.hertz_time = t;
       c.collision_law = std::string(law_info(pp.law).name);

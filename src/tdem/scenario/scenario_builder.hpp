@@ -1,6 +1,6 @@
 #pragma once
 // A validated Scenario -> a configured Simulation<2> or <3>, and the time-step choice
-// (MODEL.md §3: a safety fraction of the Rayleigh time, resolving Hertz collisions).
+// (docs/MODEL.md §3: a safety fraction of the Rayleigh time, resolving Hertz collisions).
 #include <string>
 
 #include "tdem/scenario/scenario.hpp"
@@ -25,8 +25,8 @@ struct TimeStepChoice {
   std::string collision_label() const {
     return collision_law == "hertz_mindlin" ? "Hertz" : collision_law;
   }
-  double dt_rayleigh = 0.0;    ///< dt_safety * T_R [s]
-  double dt_hertz = 0.0;       ///< t_c / kStepsPerCollision [s]
+  double dt_rayleigh = 0.0;  ///< dt_safety * T_R [s]
+  double dt_hertz = 0.0;     ///< t_c / kStepsPerCollision [s]
   /// the stable limit of an explicit dt, min(T_R, t_c / kMinStepsPerCollision) [s]
   double critical_dt = 0.0;
   bool explicit_dt = false;  ///< dt was given in the scenario

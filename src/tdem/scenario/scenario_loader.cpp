@@ -1,8 +1,5 @@
 #include "tdem/scenario/scenario_loader.hpp"
 
-#include "tdem/contact/contact_laws.hpp"
-#include "tdem/scenario/contact_law_keys.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,7 +9,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "tdem/contact/contact_laws.hpp"
 #include "tdem/core/error.hpp"
+#include "tdem/scenario/contact_law_keys.hpp"
 #include "tdem/scenario/particle_sources.hpp"
 #include "tdem/scenario/scenario_builder.hpp"
 #include "tdem/scenario/scenario_checks.hpp"

@@ -12,8 +12,8 @@ namespace tdem {
 /// The lane of pair (i, j) from their records, held_i / held_j: whether they are held (a
 /// held particle acts as infinitely heavy, as in the vector kernel's gather), with history h.
 template <int D>
-inline PairLane<D> pair_lane(const PairParticle<D>& hi, const PairParticle<D>& hj, bool held_i, bool held_j,
-                             const ContactHistory<D>& h) {
+inline PairLane<D> pair_lane(const PairParticle<D>& hi, const PairParticle<D>& hj, bool held_i,
+                             bool held_j, const ContactHistory<D>& h) {
   PairLane<D> c;
   for (int a = 0; a < D; ++a) {
     c.d[a] = hj.x[a] - hi.x[a];
@@ -67,17 +67,17 @@ inline PairLane<D> wall_lane(const PairParticle<D>& hi, const Vec<D>& wall_veloc
 
 template <int D>
 struct ContactBooking {
-  Vec<D> force{};             ///< on i [N]; j receives -force
-  Spin<D> torque_i{};         ///< [N m]
-  Spin<D> torque_j{};         ///< [N m]
-  double conductance = 0.0;   ///< H [W/K]
-  double heat_i = 0.0;        ///< dissipated heat deposited in i [J]
-  double heat_j = 0.0;        ///< in j (a wall: the wall's share) [J]
-  double elastic = 0.0;       ///< stored elastic energy [J]
-  double friction = 0.0;      ///< slip and rolling work [J]
-  double damping = 0.0;       ///< [J]
-  double stiffness = 0.0;     ///< [J]
-  double plastic = 0.0;       ///< [J]
+  Vec<D> force{};            ///< on i [N]; j receives -force
+  Spin<D> torque_i{};        ///< [N m]
+  Spin<D> torque_j{};        ///< [N m]
+  double conductance = 0.0;  ///< H [W/K]
+  double heat_i = 0.0;       ///< dissipated heat deposited in i [J]
+  double heat_j = 0.0;       ///< in j (a wall: the wall's share) [J]
+  double elastic = 0.0;      ///< stored elastic energy [J]
+  double friction = 0.0;     ///< slip and rolling work [J]
+  double damping = 0.0;      ///< [J]
+  double stiffness = 0.0;    ///< [J]
+  double plastic = 0.0;      ///< [J]
 };
 
 /// The booking of lane c, evaluated by its law; touching false: the contact has just opened

@@ -31,8 +31,8 @@ struct EnergyLedger {
   }
   /// The conserved total: mechanical + heat + dissipated - external work [J].
   double total() const {
-    return mechanical() + heat_particles + heat_walls + heat_thermostats + dissipated +
-           cold_work - wall_work;
+    return mechanical() + heat_particles + heat_walls + heat_thermostats + dissipated + cold_work -
+           wall_work;
   }
 };
 

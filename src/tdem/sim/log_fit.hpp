@@ -1,5 +1,5 @@
 #pragma once
-// The log law of MODEL.md §1/§6: least-squares fit dT = A ln t + B over a time window, and
+// The log law of docs/MODEL.md §1/§6: least-squares fit dT = A ln t + B over a time window, and
 // the time a probe takes to reach half its final rise.
 #include <cstddef>
 #include <vector>

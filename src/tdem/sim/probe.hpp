@@ -1,5 +1,5 @@
 #pragma once
-// Probes (MODEL.md §6): a point or a box in the bed whose temperature is the
+// Probes (docs/MODEL.md §6): a point or a box in the bed whose temperature is the
 // heat-capacity-weighted mean of its particles, and the time grids they are sampled on
 // (logarithmic in the relaxation stage, linear in the impact stage).
 #include <cstdint>

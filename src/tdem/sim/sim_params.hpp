@@ -23,7 +23,7 @@ struct SimParams {
   bool damping_heat = false;    ///< viscous damping dissipation becomes heat
   /// share of the contact laws' plastic work that becomes heat [-]; the rest is cold work
   double plastic_heat_fraction = 1.0;
-  bool thermal = true;          ///< integrate temperatures
+  bool thermal = true;  ///< integrate temperatures
   bool thermal_expansion = false;
   double reference_temperature = 300.0;  ///< T_ref of the reference radii [K]
   int thermal_interval = 1;              ///< temperatures are updated every N mechanical steps

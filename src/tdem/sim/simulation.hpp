@@ -131,8 +131,7 @@ class Simulation {
        m_any_fixed_motion, m_single_material, m_wall_history, m_wall_conductance, m_wall_flux,
        m_wall_force_old, m_conductance_max, m_t0, m_datum, m_time, m_steps, m_thermal_substeps,
        m_initial_energy, m_dissipated, m_friction_heat, m_damping_heat, m_mindlin_work,
-       m_plastic_heat, m_cold_work, m_external_wall_heat, m_heat_thermostats, m_elastic,
-       m_stats);
+       m_plastic_heat, m_cold_work, m_external_wall_heat, m_heat_thermostats, m_elastic, m_stats);
     m_split_builds = -1;     // the thread split follows the restored list
     m_capacity_builds = -1;  // and so does the thermal limit's bound
     m_limit_evaluation = -1;
@@ -385,8 +384,8 @@ class Simulation {
   double m_friction_heat = 0.0;
   double m_damping_heat = 0.0;
   double m_mindlin_work = 0.0;
-  double m_plastic_heat = 0.0;  // plastic work turned into heat [J]
-  double m_cold_work = 0.0;     // plastic work stored as cold work [J]
+  double m_plastic_heat = 0.0;        // plastic work turned into heat [J]
+  double m_cold_work = 0.0;           // plastic work stored as cold work [J]
   double m_external_wall_heat = 0.0;  // wall heat booked by relaxation stages [J]
   double m_heat_thermostats = 0.0;
   double m_elastic = 0.0;  // stored contact energy at the last force evaluation [J]

@@ -225,7 +225,7 @@ void gather_slots_vector(const PairSlots<D>& slots, std::uint32_t k0, int count,
 /// A thread's sums over the blocks it has scattered.
 struct BlockSums {
   double elastic = 0.0, friction = 0.0, damping = 0.0, stiffness = 0.0, plastic = 0.0;  // [J]
-  double touching = 0.0;                                                 // touching pairs
+  double touching = 0.0;       // touching pairs
   double overlap_ratio = 0.0;  // the largest delta / min(R_i, R_j)
   double conductance = 0.0;    // the largest conductance [W/K]
 };

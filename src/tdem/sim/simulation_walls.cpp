@@ -209,8 +209,8 @@ void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_beg
     double delta = 0.0;
     Vec<D> n{};
     if (!w.touch(hi.x, hi.r, delta, n)) {
-      if (hist[s].active()) wall_contact_scalar(k, s, i, false, delta, n, dt, acc[s], tl, wp,
-                                                wall_heat);
+      if (hist[s].active())
+        wall_contact_scalar(k, s, i, false, delta, n, dt, acc[s], tl, wp, wall_heat);
       continue;
     }
     if (!(delta < hi.r)) {  // centre on or beyond the surface: no d = n (R - delta)

@@ -1,5 +1,5 @@
 #pragma once
-// Stages of a run (MODEL.md §5): fill -> impact -> relax, each with its end condition.
+// Stages of a run (docs/MODEL.md §5): fill -> impact -> relax, each with its end condition.
 #include <array>
 #include <optional>
 #include <string>

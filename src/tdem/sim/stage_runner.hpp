@@ -1,5 +1,5 @@
 #pragma once
-// Runs the stages of a scenario in order (MODEL.md §5) and tells an observer what happens,
+// Runs the stages of a scenario in order (docs/MODEL.md §5) and tells an observer what happens,
 // so that the tool can write outputs and progress without the stages knowing about files.
 #include <cstdint>
 #include <string>

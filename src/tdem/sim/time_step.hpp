@@ -1,5 +1,5 @@
 #pragma once
-// Time-step estimates (MODEL.md §3): Rayleigh time and Hertz collision time.
+// Time-step estimates (docs/MODEL.md §3): Rayleigh time and Hertz collision time.
 #include <algorithm>
 #include <cmath>
 #include <numbers>

@@ -1,8 +1,6 @@
 #include "tdem/state/material.hpp"
 
 #include <cmath>
-
-#include <cmath>
 #include <stdexcept>
 
 #include "tdem/contact/contact_laws.hpp"
@@ -10,14 +8,18 @@
 
 namespace tdem {
 
-double Material::effusivity() const { return std::sqrt(conductivity * density * specific_heat); }
+double Material::effusivity() const {
+  return std::sqrt(conductivity * density * specific_heat);
+}
 
 int MaterialTable::add(const Material& m) {
   m_materials.push_back(m);
   return size() - 1;
 }
 
-void MaterialTable::set_override(const PairOverride& o) { m_overrides.push_back(o); }
+void MaterialTable::set_override(const PairOverride& o) {
+  m_overrides.push_back(o);
+}
 
 std::optional<int> MaterialTable::find(const std::string& name) const {
   for (int i = 0; i < size(); ++i)
@@ -94,8 +96,7 @@ void MaterialTable::resolve_law(int a, int b, PairParams& p) const {
     if (std::isnan(v))
       throw std::invalid_argument("the pair of materials \"" + A.name + "\" and \"" + B.name +
                                   "\" (contact_law \"" + std::string(law.name) +
-                                  "\") has no value of the required key " +
-                                  std::string(key.name));
+                                  "\") has no value of the required key " + std::string(key.name));
     values[k] = v;
   }
   with_law(p.law, [&]<class Law>() { Law::constants(p, values.data(), p.law_constants); });

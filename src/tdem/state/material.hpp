@@ -12,15 +12,15 @@ namespace tdem {
 
 struct Material {
   std::string name;
-  double density = 7800.0;          ///< rho [kg/m^3]
-  double youngs_modulus = 2.0e11;   ///< E [Pa]
-  double poisson_ratio = 0.29;      ///< nu [-], in (-1, 0.5)
-  double restitution = 0.5;         ///< e [-], in (0, 1]
-  double friction = 0.3;            ///< mu [-], >= 0
-  double rolling_friction = 0.0;    ///< mu_r [-], >= 0
-  double conductivity = 80.0;       ///< k [W/(m K)]
-  double specific_heat = 450.0;     ///< c [J/(kg K)]
-  double expansion = 0.0;           ///< alpha, linear thermal expansion [1/K]
+  double density = 7800.0;         ///< rho [kg/m^3]
+  double youngs_modulus = 2.0e11;  ///< E [Pa]
+  double poisson_ratio = 0.29;     ///< nu [-], in (-1, 0.5)
+  double restitution = 0.5;        ///< e [-], in (0, 1]
+  double friction = 0.3;           ///< mu [-], >= 0
+  double rolling_friction = 0.0;   ///< mu_r [-], >= 0
+  double conductivity = 80.0;      ///< k [W/(m K)]
+  double specific_heat = 450.0;    ///< c [J/(kg K)]
+  double expansion = 0.0;          ///< alpha, linear thermal expansion [1/K]
   /// the contact law of contacts between particles of this material (an id of
   /// src/tdem/contact/contact_laws.hpp; 0 = hertz_mindlin)
   int contact_law = 0;
@@ -55,14 +55,14 @@ enum class DampingModel {
 
 /// Everything the contact law needs for one material pair, computed once.
 struct PairParams {
-  double e_star = 0.0;        ///< E* [Pa]
-  double g_star = 0.0;        ///< G* [Pa]
-  double beta = 0.0;          ///< damping ratio parameter [-], <= 0
-  double friction = 0.0;      ///< mu [-]
+  double e_star = 0.0;            ///< E* [Pa]
+  double g_star = 0.0;            ///< G* [Pa]
+  double beta = 0.0;              ///< damping ratio parameter [-], <= 0
+  double friction = 0.0;          ///< mu [-]
   double rolling_friction = 0.0;  ///< mu_r [-]
-  double conductivity = 0.0;  ///< k_ij = 2 k_i k_j / (k_i + k_j) [W/(m K)]
-  double heat_share_i = 0.5;  ///< fraction of frictional heat that goes to the first body [-]
-  int law = 0;                ///< the pair's contact law (contact_laws.hpp)
+  double conductivity = 0.0;      ///< k_ij = 2 k_i k_j / (k_i + k_j) [W/(m K)]
+  double heat_share_i = 0.5;      ///< fraction of frictional heat that goes to the first body [-]
+  int law = 0;                    ///< the pair's contact law (contact_laws.hpp)
   double law_constants[kLawConstants] = {};  ///< the law's constants of the pair
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// ParticleStore<D>: the particles as a structure of arrays (MODEL.md §2).
+// ParticleStore<D>: the particles as a structure of arrays (docs/MODEL.md §2).
 #include <cstdint>
 #include <vector>
 

@@ -468,8 +468,8 @@ std::string comparison_markdown(const Comparison& c) {
             ? ""
             : ". The rise cannot stay logarithmic for long in a closed die: the heat of the "
               "blow is a short pulse, not the steady source of the line-source solution "
-              "(MODEL.md §1), so at every probe the rise ends on the compact's final, uniform "
-              "temperature, and a probe near where the heat was made first warms and then "
+              "(docs/MODEL.md §1), so at every probe the rise ends on the compact's final, "
+              "uniform temperature, and a probe near where the heat was made first warms and then "
               "cools; the probes below R² = 0.95 are those whose curve bends (see the "
               "figures)");
   } else {

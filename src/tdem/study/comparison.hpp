@@ -1,6 +1,6 @@
 #pragma once
 // The comparison of a study's systems (docs/HVC_STUDY.md): per system the numbers of
-// MODEL.md §6 taken from its run, the findings computed from them, and the two files that
+// docs/MODEL.md §6 taken from its run, the findings computed from them, and the two files that
 // report them, comparison.json and comparison.md. Everything here is measured; nothing is
 // assumed about which way the paper's claims come out.
 #include <optional>

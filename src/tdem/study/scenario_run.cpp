@@ -204,9 +204,9 @@ void report_end(io::RunObserver<D>& observer, const io::RunSummary& summary,
   observer.say(fmt::format("  energy ledger closure error {:.4g} J (relative {:.3g} of {:.4g} J)",
                            summary.closure_error, summary.relative_closure_error(),
                            summary.energy_scale));
-  observer.say(fmt::format("  heat generated: friction {:.6g} J, damping {:.6g} J, plastic {:.6g} J",
-                           summary.ledger.friction_heat, summary.ledger.damping_heat,
-                           summary.ledger.plastic_heat));
+  observer.say(fmt::format(
+      "  heat generated: friction {:.6g} J, damping {:.6g} J, plastic {:.6g} J",
+      summary.ledger.friction_heat, summary.ledger.damping_heat, summary.ledger.plastic_heat));
   observer.say(fmt::format(
       "  particle temperature: peak {:.6g} K at t = {:.6g} s; at the end mean {:.6g} K, "
       "min {:.6g} K, max {:.6g} K",

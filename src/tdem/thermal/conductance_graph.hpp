@@ -1,5 +1,5 @@
 #pragma once
-// The frozen contact network of the relaxation stage (MODEL.md §5): nodes are particles,
+// The frozen contact network of the relaxation stage (docs/MODEL.md §5): nodes are particles,
 // edges are contacts with conductance H_ij, plus per-node links to fixed-temperature
 // reservoirs (walls) and constant sources (heat-flux walls).
 #include <algorithm>

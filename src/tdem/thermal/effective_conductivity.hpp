@@ -1,5 +1,5 @@
 #pragma once
-// Effective conductivity of a packing from a steady-state flux run (MODEL.md §1): hold the
+// Effective conductivity of a packing from a steady-state flux run (docs/MODEL.md §1): hold the
 // two ends of the packing at T_hot and T_cold, solve the steady state on the contact
 // network, measure the heat flow Q through it and return k_e = Q L / (A dT).
 // 3D: A is an area and k_e is in W/(m K); 2D: A is a width and k_e is per unit depth, in

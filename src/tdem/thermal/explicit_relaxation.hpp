@@ -1,5 +1,5 @@
 #pragma once
-// Forward-Euler relaxation on a frozen conductance graph (MODEL.md §4 Eq. (6), §5.3):
+// Forward-Euler relaxation on a frozen conductance graph (docs/MODEL.md §4 Eq. (6), §5.3):
 //   T_i += dt / C_i * Phi_i(T),  Phi_i = s_i + Hb_i (T_wall - T_i) + sum_j H_ij (T_j - T_i),
 // with a constant step dt = safety * min_i C_i / (sum_j H_ij + Hb_i), shortened evenly so
 // that every advance_to lands on its end time exactly.

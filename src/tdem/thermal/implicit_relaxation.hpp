@@ -1,5 +1,5 @@
 #pragma once
-// Implicit relaxation on a frozen conductance graph (MODEL.md §5.3). Backward Euler,
+// Implicit relaxation on a frozen conductance graph (docs/MODEL.md §5.3). Backward Euler,
 //   (C/dt + L) dT = Phi(T_old),   T_new = T_old + dT,
 // the increment form of (C/dt + L) T_new = C/dt T_old + b, with L the Laplacian of the
 // free nodes (fixed nodes eliminated: their coupling sits in Phi) and Phi the net heat

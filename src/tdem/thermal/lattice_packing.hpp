@@ -1,6 +1,6 @@
 #pragma once
 // Triangular-lattice packings of disks for the relaxation verification cases, tests and
-// benchmarks: real particles that the engine turns into a contact network (MODEL.md §7.7).
+// benchmarks: real particles that the engine turns into a contact network (docs/MODEL.md §7.7).
 // Row j sits at y = j h (h = l sqrt(3)/2), column i at x = (i + (j mod 2) / 2) l, so that
 // every node has six neighbours at distance l, along 0, 60, ..., 300 degrees.
 #include <cstddef>

@@ -1,6 +1,6 @@
 #pragma once
-// The exponential integral E1 and the continuum line-source solution of MODEL.md §1, the
-// analytic answer of the lattice verification case (MODEL.md §7.7).
+// The exponential integral E1 and the continuum line-source solution of docs/MODEL.md §1, the
+// analytic answer of the lattice verification case (docs/MODEL.md §7.7).
 
 namespace tdem {
 

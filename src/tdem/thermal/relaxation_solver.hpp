@@ -1,5 +1,5 @@
 #pragma once
-// Relaxation-stage solvers (MODEL.md §5.3): they advance the node temperatures on a frozen
+// Relaxation-stage solvers (docs/MODEL.md §5.3): they advance the node temperatures on a frozen
 // conductance graph. The common interface, the heat accounts every solver keeps, and the
 // factory the relaxation stage calls. Formulas: docs/RELAXATION.md.
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // Steady state of a conductance graph: Phi(T) = 0 on the free nodes, i.e. L T = b with the
-// fixed nodes as Dirichlet values (MODEL.md §1: effective conductivity of a packing).
+// fixed nodes as Dirichlet values (docs/MODEL.md §1: effective conductivity of a packing).
 // Solved in increment form L dT = Phi(T) by conjugate gradients. Free nodes of a connected
 // component that touches neither a fixed node nor a fixed-temperature wall have no unique
 // steady state: they are left as they are and counted as floating.

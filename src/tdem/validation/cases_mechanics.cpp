@@ -1,4 +1,4 @@
-// Mechanical verification cases (MODEL.md §7.1–7.4).
+// Mechanical verification cases (docs/MODEL.md §7.1–7.4).
 #include <cmath>
 #include <numbers>
 #include <string>

@@ -26,7 +26,7 @@ Material hysteretic_material(double ratio) {
 
 /// Outcome of a normal impact on the hysteretic law.
 struct HystereticImpact {
-  double restitution = 0.0;  ///< separation speed / approach speed [-]
+  double restitution = 0.0;    ///< separation speed / approach speed [-]
   double impact_energy = 0.0;  ///< 1/2 m* v0^2 [J]
   double plastic_work = 0.0;   ///< booked: plastic heat + cold work [J]
   double heat = 0.0;           ///< in the particles (and the wall) [J]
@@ -75,8 +75,7 @@ HystereticImpact hysteretic_impact(double ratio, double v0, bool wall, double st
     if (touched && g > 0.0) break;
   }
   HystereticImpact out;
-  const double v_sep =
-      wall ? sim.particles.v[0][0] : sim.particles.v[1][0] - sim.particles.v[0][0];
+  const double v_sep = wall ? sim.particles.v[0][0] : sim.particles.v[1][0] - sim.particles.v[0][0];
   out.restitution = v_sep / v0;
   out.impact_energy = 0.5 * m_eff * v0 * v0;
   const EnergyLedger e = sim.ledger();

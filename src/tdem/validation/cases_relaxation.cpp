@@ -1,4 +1,4 @@
-// Relaxation-stage verification cases (MODEL.md §7.7, issue 4): the line-source solution on
+// Relaxation-stage verification cases (docs/MODEL.md §7.7, issue 4): the line-source solution on
 // a triangular lattice, the lattice's effective conductivity from a flux run, and the
 // explicit and implicit relaxation solvers against each other.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Thermal verification cases (MODEL.md §7.4–7.9, issue 3).
+// Thermal verification cases (docs/MODEL.md §7.4–7.9, issue 3).
 #include <cmath>
 #include <numbers>
 #include <string>

@@ -12,7 +12,7 @@ Material make_material(const std::string& name, double youngs_modulus, double po
 template <int D>
 void add_box_walls(Simulation<D>& sim, const Vec<D>& lo, const Vec<D>& hi, int material);
 
-/// A sphere sliding on a plane with speed v0 and no spin (MODEL.md §7.4), run until it rolls.
+/// A sphere sliding on a plane with speed v0 and no spin (docs/MODEL.md §7.4), run until it rolls.
 struct SlidingResult {
   double v0 = 0.0;           ///< initial speed [m/s]
   double v_final = 0.0;      ///< final centre speed [m/s]
@@ -24,7 +24,7 @@ struct SlidingResult {
 SlidingResult run_sliding_sphere();
 
 /// A dilute elastic, frictionless gas of n particles in a box at solid fraction `fraction`,
-/// speeds about 1 m/s (MODEL.md §7.2). Returns the simulation, set up, with dt = 0 (the
+/// speeds about 1 m/s (docs/MODEL.md §7.2). Returns the simulation, set up, with dt = 0 (the
 /// caller sets the step).
 template <int D>
 Simulation<D> make_elastic_gas(int n, double fraction, unsigned seed);

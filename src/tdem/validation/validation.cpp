@@ -7,8 +7,8 @@ namespace tdem::validation {
 Row compare(const std::string& case_name, const std::string& quantity, double expected,
             double measured, double tolerance) {
   Row r{case_name, quantity, expected, measured, 0.0, tolerance, false};
-  r.rel_error = expected != 0.0 ? std::abs(measured - expected) / std::abs(expected)
-                                : std::abs(measured);
+  r.rel_error =
+      expected != 0.0 ? std::abs(measured - expected) / std::abs(expected) : std::abs(measured);
   r.pass = std::isfinite(measured) && r.rel_error <= tolerance;
   return r;
 }

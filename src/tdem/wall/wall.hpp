@@ -1,7 +1,7 @@
 #pragma once
 // Walls: planes (lines in 2D) and, in 3D, a cylindrical die. A wall is rigid, has a
 // material, may move with a prescribed velocity or as a free rigid body of mass M along
-// its normal (the hammer), and has a thermal condition (MODEL.md §3–4).
+// its normal (the hammer), and has a thermal condition (docs/MODEL.md §3–4).
 #include <cmath>
 #include <string>
 
