@@ -276,34 +276,6 @@ void Simulation<D>::count_conducting_slots() {
 }
 
 template <int D>
-double Simulation<D>::thermal_step_limit() const {
-  if (m_limit_evaluation == m_evaluations) return m_limit_cache;
-  const auto& p = particles;
-  const std::size_t n = p.size();
-  std::vector<double>& sum = m_limit_sums;
-  sum.assign(n, 0.0);
-  const auto& offsets = m_list.offsets();
-  const auto& partners = m_list.partners();
-  const double* h = slot_conductance();  // per slot [W/K]
-  for (std::size_t i = 0; i < n && i + 1 < offsets.size(); ++i)
-    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const double h_k = h[k];
-      sum[i] += h_k;
-      sum[partners[k]] += h_k;
-    }
-  for (std::size_t k = 0; k < walls.size() && k < m_wall_candidates.size(); ++k)
-    if (walls[k].thermal == WallThermal::fixed_temperature)
-      for (std::size_t s = 0; s < m_wall_candidates[k].size(); ++s)
-        sum[m_wall_candidates[k][s]] += m_wall_conductance[k][s];
-  double limit = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i)
-    if (sum[i] > 0.0) limit = std::min(limit, p.heat_capacity[i] / sum[i]);
-  m_limit_cache = limit;
-  m_limit_evaluation = m_evaluations;
-  return limit;
-}
-
-template <int D>
 const std::uint32_t* Simulation<D>::thread_split(int nt) {
   const auto n = static_cast<std::uint64_t>(particles.size());
   if (m_thread_split.size() != static_cast<std::size_t>(nt) + 1 || m_thread_split[nt] != n) {
@@ -501,28 +473,6 @@ bool Simulation<D>::reduce_accumulators(int nt, int np, double kick_dt, double t
 }
 
 template <int D>
-void Simulation<D>::exchange_wall_heat(double h) {
-  const double* temperature = particles.temperature.data();
-  // (one thread: a wall has a surface's worth of candidates, too few for a parallel region)
-  for (std::size_t k = 0; k < walls.size(); ++k) {
-    Wall<D>& w = walls[k];
-    double heat = 0.0;
-    // over the wall's candidate slots (particle c[s]), in ascending particle order
-    const std::uint32_t* c = m_wall_candidates[k].data();
-    const double* wall_h = m_wall_conductance[k].data();
-    const double* wall_q = m_wall_flux[k].data();
-    const auto n_slots = static_cast<long>(m_wall_candidates[k].size());
-    if (w.thermal == WallThermal::fixed_temperature) {
-      for (long s = 0; s < n_slots; ++s)
-        heat += h * wall_h[s] * (temperature[c[s]] - w.temperature);
-    } else if (w.thermal == WallThermal::heat_flux) {
-      for (long s = 0; s < n_slots; ++s) heat -= h * wall_q[s];
-    }
-    w.heat += heat;
-  }
-}
-
-template <int D>
 void Simulation<D>::update_temperatures(double dt_thermal) {
   auto& p = particles;
   // a step within the bound needs no pass over the contacts for the exact limit
@@ -560,97 +510,12 @@ void Simulation<D>::update_temperatures(double dt_thermal) {
 }
 
 template <int D>
-void Simulation<D>::conduction_rates_from_graph() {
-  auto& p = particles;
-  const std::size_t n = p.size();
-  const auto& offsets = m_list.offsets();
-  const auto& partners = m_list.partners();
-  const double* conductance = slot_conductance();  // per slot [W/K]
-  std::fill(p.heat_rate.begin(), p.heat_rate.end(), 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const std::uint32_t j = partners[k];
-      const double q = conductance[k] * (p.temperature[i] - p.temperature[j]);
-      p.heat_rate[i] -= q;
-      p.heat_rate[j] += q;
-    }
-  }
-  for (std::size_t k = 0; k < walls.size(); ++k) {
-    const Wall<D>& w = walls[k];
-    const auto& c = m_wall_candidates[k];  // slot s: particle c[s]
-    if (w.thermal == WallThermal::fixed_temperature) {
-      const auto& g = m_wall_conductance[k];
-      for (std::size_t s = 0; s < c.size(); ++s)
-        p.heat_rate[c[s]] -= g[s] * (p.temperature[c[s]] - w.temperature);
-    } else if (w.thermal == WallThermal::heat_flux) {
-      const auto& q = m_wall_flux[k];
-      for (std::size_t s = 0; s < c.size(); ++s) p.heat_rate[c[s]] += q[s];
-    }
-  }
-}
-
-template <int D>
 void Simulation<D>::apply_thermal_expansion() {
   auto& p = particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double alpha = materials[p.material[i]].expansion;
     p.radius[i] = p.radius0[i] * (1.0 + alpha * (p.temperature[i] - params.reference_temperature));
   }
-}
-
-template <int D>
-ConductanceGraph Simulation<D>::conductance_graph() const {
-  const auto& p = particles;
-  const std::size_t n = p.size();
-  const auto& offsets = m_list.offsets();
-  const auto& partners = m_list.partners();
-  const double* h = slot_conductance();  // per slot [W/K]
-  ConductanceGraph g;
-  g.heat_capacity = p.heat_capacity;
-  g.boundary_conductance.assign(n, 0.0);
-  g.boundary_heat.assign(n, 0.0);
-  g.source.assign(n, 0.0);
-  g.fixed.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) g.fixed[i] = p.fixed_temperature(i) ? 1 : 0;
-  // degree count, then fill both directions of every conducting contact
-  std::vector<std::uint32_t> degree(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-      if (h[k] > 0.0) {
-        ++degree[i];
-        ++degree[partners[k]];
-      }
-  g.offsets.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) g.offsets[i + 1] = g.offsets[i] + degree[i];
-  g.neighbors.resize(g.offsets[n]);
-  g.conductance.resize(g.offsets[n]);
-  std::vector<std::uint32_t> fill(g.offsets.begin(), g.offsets.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const std::uint32_t j = partners[k];
-      const double h_k = h[k];
-      if (h_k <= 0.0) continue;
-      g.neighbors[fill[i]] = j;
-      g.conductance[fill[i]++] = h_k;
-      g.neighbors[fill[j]] = static_cast<std::uint32_t>(i);
-      g.conductance[fill[j]++] = h_k;
-    }
-  // wall contacts, over each wall's candidate slots (particle c[s]); none before setup
-  for (std::size_t k = 0; k < std::min(walls.size(), m_wall_candidates.size()); ++k) {
-    const Wall<D>& w = walls[k];
-    const auto& c = m_wall_candidates[k];
-    if (w.thermal == WallThermal::fixed_temperature) {
-      const auto& hk = m_wall_conductance[k];
-      for (std::size_t s = 0; s < c.size(); ++s) {
-        g.boundary_conductance[c[s]] += hk[s];
-        g.boundary_heat[c[s]] += hk[s] * w.temperature;
-      }
-    } else if (w.thermal == WallThermal::heat_flux) {
-      const auto& qk = m_wall_flux[k];
-      for (std::size_t s = 0; s < c.size(); ++s) g.source[c[s]] += qk[s];
-    }
-  }
-  return g;
 }
 
 template <int D>

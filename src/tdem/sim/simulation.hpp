@@ -236,6 +236,14 @@ class Simulation {
   /// kick_dt [s] in the same pass; thermal_dt > 0: the thermal step too, when one sub-step
   /// within thermal_step_bound() makes it (then it returns true).
   bool reduce_accumulators(int nt, int np, double kick_dt, double thermal_dt);
+  /// The heat equation's terms on the network of the last force evaluation, in a fixed
+  /// order (simulation_heat.cpp): terms.contact(i, j, H) for each list slot (conduction
+  /// H (T_i - T_j) from i to j, H [W/K], 0 apart), then per wall and candidate slot
+  /// terms.reservoir(i, k, H, T_wall) (fixed-temperature wall k: H (T_i - T_wall) from i
+  /// into it) or terms.source(i, k, q) (heat-flux wall k: q [W] into i). contacts = false:
+  /// the walls' terms only.
+  template <class Terms>
+  void visit_heat_terms(Terms&& terms, bool contacts = true) const;
   /// The walls' share of a thermal step of h [s]: conduction to fixed-temperature walls
   /// and the heat-flux walls' input, from the particles' current temperatures.
   void exchange_wall_heat(double h);
