@@ -28,7 +28,7 @@ std::string wall_list(const scenario::ScenarioConfig& cfg) {
   std::string out;
   for (const auto& w : cfg.walls) {
     out += out.empty() ? "" : ", ";
-    out += fmt::format("{} ({}{})", w.name, w.kind == WallKind::plane ? "plane" : "cylinder",
+    out += fmt::format("{} ({}{})", w.name, geometry_name(w.kind),
                        w.mass > 0.0 ? fmt::format(", free, {:.4g} kg", w.mass) : "");
   }
   return out.empty() ? "none" : out;

@@ -62,105 +62,20 @@ void bounding_box(const ParticleStore<D>& p, const Vec<D>& fallback, Vec<D>& lo,
   for (int d = 0; d < D; ++d) lo[d] -= grow, hi[d] += grow;
 }
 
-/// Two unit vectors perpendicular to the unit vector n and to each other.
-void basis(const Vec3& n, Vec3& u, Vec3& v) {
-  int k = 0;
-  for (int d = 1; d < 3; ++d)
-    if (std::abs(n[d]) < std::abs(n[k])) k = d;
-  Vec3 e{};
-  e[k] = 1.0;
-  u = cross(n, e);
-  u = u / norm(u);
-  v = cross(n, u);
-}
-
-/// The polygon where the plane (point c, unit normal n) cuts the box c +- h, in order: a
-/// large square in the plane clipped against the six faces (Sutherland-Hodgman).
-std::vector<Vec3> plane_cut(const Vec3& c, const Vec3& n, const Vec3& h) {
-  Vec3 u, v;
-  basis(n, u, v);
-  const double big = 4.0 * norm(h);
-  std::vector<Vec3> poly = {c + big * (u + v), c + big * (v - u), c - big * (u + v),
-                            c + big * (u - v)};
-  for (int d = 0; d < 3; ++d)
-    for (double side : {-1.0, 1.0}) {
-      // keep side * (x_d - c_d) <= h_d
-      auto inside = [&](const Vec3& p) { return side * (p[d] - c[d]) - h[d]; };
-      std::vector<Vec3> out;
-      for (std::size_t k = 0; k < poly.size(); ++k) {
-        const Vec3& a = poly[k];
-        const Vec3& b = poly[(k + 1) % poly.size()];
-        const double fa = inside(a), fb = inside(b);
-        if (fa <= 0.0) out.push_back(a);
-        if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0))
-          out.push_back(a + (fa / (fa - fb)) * (b - a));
-      }
-      poly = std::move(out);
-    }
-  return poly;
-}
-
-/// The segment where the line (point c, unit normal n) crosses the rectangle c +- h.
-std::array<Vec2, 2> line_cut(const Vec2& c, const Vec2& n, const Vec2& h) {
-  const Vec2 t{{-n[1], n[0]}};
-  double s = std::numeric_limits<double>::infinity();
-  for (int d = 0; d < 2; ++d)
-    if (std::abs(t[d]) > 1e-12) s = std::min(s, h[d] / std::abs(t[d]));
-  return {c - s * t, c + s * t};
-}
-
-template <int D>
-Vec<D> unit(const Vec<D>& a) {
-  const double l = norm(a);
-  return l > 0.0 ? a / l : a;
-}
-
 template <int D>
 void add_wall_geometry(Grid& g, const Wall<D>& w, const Vec<D>& lo, const Vec<D>& hi) {
-  const Vec<D> centre = 0.5 * (lo + hi);
-  const Vec<D> half = 0.5 * (hi - lo);
-  const Vec<D> n = unit(w.normal);
-  if (w.kind == WallKind::plane) {
-    const Vec<D> c = centre - dot(centre - w.point, n) * n;  // the box centre on the plane
-    if constexpr (D == 2) {
-      const auto seg = line_cut(c, n, half);
-      g.add_cell(kVtkLine,
-                 {g.add_point(seg[0][0], seg[0][1], 0.0), g.add_point(seg[1][0], seg[1][1], 0.0)});
-    } else {
-      std::vector<std::int64_t> nodes;
-      for (const Vec3& p : plane_cut(c, n, half)) nodes.push_back(g.add_point(p[0], p[1], p[2]));
-      g.add_cell(kVtkPolygon, nodes);
-    }
-    return;
-  }
-  if constexpr (D == 3) {  // cylinder: rings and axial lines over the box's axial extent
-    double s0 = std::numeric_limits<double>::infinity(), s1 = -s0;
-    for (int corner = 0; corner < 8; ++corner) {
-      Vec3 q;
-      for (int d = 0; d < 3; ++d) q[d] = (corner >> d) & 1 ? hi[d] : lo[d];
-      const double s = dot(q - w.point, n);
-      s0 = std::min(s0, s);
-      s1 = std::max(s1, s);
-    }
-    Vec3 u, v;
-    basis(n, u, v);
-    constexpr int kRings = 5, kSegments = 64, kAxial = 8;
-    auto at = [&](double s, double phi) {
-      const Vec3 p = w.point + s * n + w.radius * (std::cos(phi) * u + std::sin(phi) * v);
-      return g.add_point(p[0], p[1], p[2]);
-    };
-    for (int r = 0; r < kRings; ++r) {
-      const double s = s0 + (s1 - s0) * r / (kRings - 1);
-      std::vector<std::int64_t> ring;
-      for (int k = 0; k < kSegments; ++k)
-        ring.push_back(at(s, 2.0 * std::numbers::pi * k / kSegments));
-      ring.push_back(ring.front());
-      g.add_cell(kVtkPolyLine, ring);
-    }
-    for (int k = 0; k < kAxial; ++k) {
-      const double phi = 2.0 * std::numbers::pi * k / kAxial;
-      g.add_cell(kVtkLine, {at(s0, phi), at(s1, phi)});
-    }
+  // the wall's own surface inside the box (wall/*_geometry.hpp), as VTK cells
+  const WallSurface surface =
+      with_geometry(w.kind, [&]<class G>() { return G::surface(w, lo, hi); });
+  std::vector<std::int64_t> index;
+  for (const Vec3& p : surface.points) index.push_back(g.add_point(p[0], p[1], p[2]));
+  for (const WallSurface::Cell& cell : surface.cells) {
+    std::vector<std::int64_t> nodes;
+    for (std::int64_t k : cell.nodes) nodes.push_back(index[k]);
+    const auto type = cell.kind == WallSurface::CellKind::line        ? kVtkLine
+                      : cell.kind == WallSurface::CellKind::poly_line ? kVtkPolyLine
+                                                                      : kVtkPolygon;
+    g.add_cell(type, nodes);
   }
 }
 

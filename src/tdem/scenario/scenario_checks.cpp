@@ -6,21 +6,19 @@
 
 #include "tdem/core/error.hpp"
 #include "tdem/state/particle_store.hpp"
+#include "tdem/wall/wall.hpp"
 
 namespace tdem::scenario {
 
 double wall_clearance(const WallConfig& w, const Vec3d& x) {
-  Vec3d rel{};
-  for (int d = 0; d < 3; ++d) rel[d] = x[d] - w.point[d];
-  double along = 0.0;
-  for (int d = 0; d < 3; ++d) along += rel[d] * w.normal[d];
-  if (w.kind == WallKind::plane) return along;
-  double rho2 = 0.0;
+  Wall<3> wall;  // (the configured wall's geometry, in 3D components)
+  wall.kind = w.kind;
+  wall.radius = w.radius;
   for (int d = 0; d < 3; ++d) {
-    const double perp = rel[d] - along * w.normal[d];
-    rho2 += perp * perp;
+    wall.point[d] = w.point[d];
+    wall.normal[d] = w.normal[d];
   }
-  return w.radius - std::sqrt(rho2);
+  return wall.clearance(Vec3{{x[0], x[1], x[2]}});
 }
 
 namespace {
@@ -139,8 +137,8 @@ void check_walls(const Scenario& s) {
     for (const WallConfig& w : walls) {
       const double c = wall_clearance(w, p.x);
       if (c >= p.radius * (1.0 - tol)) continue;
-      const char* side =
-          w.kind == WallKind::plane ? "the side its normal points to" : "inside the cylinder";
+      const std::string_view side =
+          with_geometry(w.kind, []<class G>() { return G::kParticleSide; });
       if (c < 0.0)
         fail_particle(s, p,
                       fmt::format("{} lies outside wall \"{}\" (line {}): its centre is {:.4g} m "

@@ -280,7 +280,7 @@ std::string resolved_scenario_toml(const ScenarioConfig& cfg) {
     w.header("[[wall]]");
     w.line("name", quote(c.name));
     const bool plane = c.kind == WallKind::plane;
-    w.line("type", quote(plane ? "plane" : "cylinder"));
+    w.line("type", quote(std::string(geometry_name(c.kind))));
     w.line("point", vec(c.point, dim));
     w.line(plane ? "normal" : "axis", vec(c.normal, dim));
     if (!plane) w.line("radius", num(c.radius));

@@ -152,11 +152,7 @@ std::optional<HealthDiagnosis> check_nan(const Simulation<D>& sim, const HealthL
 
 template <int D>
 void include_wall(const Wall<D>& w, Vec<D>& lo, Vec<D>& hi) {
-  const double r = w.kind == WallKind::cylinder ? w.radius : 0.0;
-  for (int d = 0; d < D; ++d) {
-    lo[d] = std::min(lo[d], w.point[d] - r);
-    hi[d] = std::max(hi[d], w.point[d] + r);
-  }
+  with_geometry(w.kind, [&]<class G>() { G::bounds(w, lo, hi); });
 }
 
 template <int D>

@@ -190,9 +190,11 @@ void Simulation<D>::build_wall_candidates() {
     auto& hist = m_wall_history[k];
     // the particles within R + skin of the wall (the only N-sized work), ascending
     near.clear();
-    for (std::size_t i = 0; i < n; ++i)
-      if (!(w.clearance(p.x[i]) - p.radius[i] >= skin))
-        near.push_back(static_cast<std::uint32_t>(i));
+    with_geometry(w.kind, [&]<class G>() {
+      for (std::size_t i = 0; i < n; ++i)
+        if (!(G::clearance(w, p.x[i]) - p.radius[i] >= skin))
+          near.push_back(static_cast<std::uint32_t>(i));
+    });
     // merged with the old list (ascending; ids beyond the particles, after a change of the
     // particles, are dropped): a particle of both keeps its history in its new slot, one
     // only of the old list stays while its history is open, one only new starts empty

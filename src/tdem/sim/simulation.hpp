@@ -305,10 +305,12 @@ class Simulation {
   void wall_contact_scalar(std::size_t k, std::uint32_t s, std::uint32_t i, bool touching,
                            double delta, const Vec<D>& n, double dt, Acc& a, Tally& tl,
                            WallPartial& wp, double& wall_heat);
-  /// Wall k's candidate slots [s_begin, s_end) on thread t through law Law's vector kernel.
-  template <class Law>
+  /// Wall k's candidate slots [s_begin, s_end) on thread t through law Law's vector kernel
+  /// (Geometry: the wall's, wall_geometries.hpp).
+  template <class Law, class Geometry>
   void wall_slots_chunked(std::size_t k, int t, std::uint32_t s_begin, std::uint32_t s_end,
                           double dt_history, Acc* acc, Tally& tl, WallPartial& wp);
+  template <class Geometry>
   void wall_slots_reference(std::size_t k, std::uint32_t s_begin, std::uint32_t s_end,
                             double dt_history, Acc* acc, Tally& tl, WallPartial& wp);
 

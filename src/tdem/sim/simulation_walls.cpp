@@ -55,12 +55,15 @@ void Simulation<D>::walls_of_thread(int t, double dt) {
     Acc* acc = m_wall_acc[k].data();
     std::fill(acc + s_begin, acc + s_end, Acc{});
     WallPartial& wp = m_wall_partial[t][k];
-    if (reference)
-      wall_slots_reference(k, s_begin, s_end, dt, acc, m_wall_tally[t], wp);
-    else
-      with_law(law, [&]<class Law>() {
-        wall_slots_chunked<Law>(k, t, s_begin, s_end, dt, acc, m_wall_tally[t], wp);
-      });
+    // the wall's geometry and the run's law, chosen once for the wall's slots
+    with_geometry(walls[k].kind, [&]<class G>() {
+      if (reference)
+        wall_slots_reference<G>(k, s_begin, s_end, dt, acc, m_wall_tally[t], wp);
+      else
+        with_law(law, [&]<class Law>() {
+          wall_slots_chunked<Law, G>(k, t, s_begin, s_end, dt, acc, m_wall_tally[t], wp);
+        });
+    });
   }
 }
 
@@ -106,7 +109,7 @@ void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t s, std::uin
   // the geometry from the wall (a centre on or beyond the surface has no d = n (R - delta))
   for (int d = 0; d < D; ++d) c.n[d] = n[d];
   c.delta = touching ? delta : 0.0;
-  c.r_eff = hi.r;
+  c.r_eff = with_geometry(w.kind, [&]<class G>() { return G::effective_radius(hi.r); });
   c.m_eff = hi.mass;
   const PairParams& pp = materials.pair(p.material[i], w.material);
   const PairConstants& q = m_pair_table[p.material[i] * materials.size() + w.material];
@@ -138,7 +141,7 @@ void Simulation<D>::wall_contact_scalar(std::size_t k, std::uint32_t s, std::uin
 }
 
 template <int D>
-template <class Law>
+template <class Law, class Geometry>
 void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_begin,
                                        std::uint32_t s_end, double dt, Acc* acc, Tally& tl,
                                        WallPartial& wp) {
@@ -208,7 +211,7 @@ void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_beg
     wall_q[s] = 0.0;
     double delta = 0.0;
     Vec<D> n{};
-    if (!w.touch(hi.x, hi.r, delta, n)) {
+    if (!Geometry::touch(w, hi.x, hi.r, delta, n)) {
       if (hist[s].active())
         wall_contact_scalar(k, s, i, false, delta, n, dt, acc[s], tl, wp, wall_heat);
       continue;
@@ -245,6 +248,7 @@ void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_beg
 }
 
 template <int D>
+template <class Geometry>
 void Simulation<D>::wall_slots_reference(std::size_t k, std::uint32_t s_begin, std::uint32_t s_end,
                                          double dt, Acc* acc, Tally& tl, WallPartial& wp) {
   const Wall<D>& w = walls[k];
@@ -261,7 +265,7 @@ void Simulation<D>::wall_slots_reference(std::size_t k, std::uint32_t s_begin, s
     Vec<D> n{};
     wall_h[s] = 0.0;
     wall_q[s] = 0.0;
-    const bool touching = w.touch(hi.x, hi.r, delta, n);
+    const bool touching = Geometry::touch(w, hi.x, hi.r, delta, n);
     if (touching || hist[s].active())
       wall_contact_scalar(k, s, i, touching, delta, n, dt, acc[s], tl, wp, wall_heat);
   }

@@ -1,15 +1,16 @@
 #pragma once
-// Walls: planes (lines in 2D) and, in 3D, a cylindrical die. A wall is rigid, has a
-// material, may move with a prescribed velocity or as a free rigid body of mass M along
-// its normal (the hammer), and has a thermal condition (docs/MODEL.md §3–4).
+// Walls: planes (lines in 2D) and, in 3D, a cylindrical die, each geometry in a file of its
+// own (wall_geometries.hpp). A wall is rigid, has a material, may move with a prescribed
+// velocity or as a free rigid body of mass M along its normal (the hammer), and has a
+// thermal condition (docs/MODEL.md §3–4).
 #include <cmath>
 #include <string>
 
 #include "tdem/core/vec.hpp"
+#include "tdem/wall/wall_geometries.hpp"
 
 namespace tdem {
 
-enum class WallKind { plane, cylinder };
 enum class WallThermal { adiabatic, fixed_temperature, heat_flux };
 
 template <int D>
@@ -41,32 +42,15 @@ struct alignas(64) Wall {
   }
 
   /// Overlap [m] of a sphere (centre c, radius r) with the wall and the unit normal from the
-  /// particle towards the wall. Returns false when they do not touch.
+  /// particle towards the wall. Returns false when they do not touch. (A loop over many
+  /// particles takes the geometry once: with_geometry(kind, ...) and G::touch.)
   bool touch(const Vec<D>& c, double r, double& delta, Vec<D>& n) const {
-    if (kind == WallKind::plane) {
-      const double s = dot(c - point, normal);
-      delta = r - s;
-      n = -normal;
-      return delta > 0.0;
-    }
-    if constexpr (D == 3) {
-      Vec<D> rel = c - point;
-      rel -= dot(rel, normal) * normal;
-      const double rho = norm(rel);
-      delta = r - (radius - rho);
-      if (rho <= 0.0) return false;
-      n = rel / rho;  // (also when apart: releasing a contact needs the normal)
-      return delta > 0.0;
-    }
-    return false;
+    return with_geometry(kind, [&]<class G>() { return G::touch(*this, c, r, delta, n); });
   }
 
   /// Signed distance of a point from the wall surface, positive on the particles' side [m].
   double clearance(const Vec<D>& c) const {
-    if (kind == WallKind::plane) return dot(c - point, normal);
-    Vec<D> rel = c - point;
-    rel -= dot(rel, normal) * normal;
-    return radius - norm(rel);
+    return with_geometry(kind, [&]<class G>() { return G::clearance(*this, c); });
   }
 };
 
