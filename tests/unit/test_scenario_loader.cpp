@@ -3,6 +3,10 @@
 // back to the same configuration.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include <numbers>
+
 #include <cmath>
 #include <filesystem>
 
@@ -60,6 +64,34 @@ TEST(ScenarioLoader, AcceptsEveryExample) {
     EXPECT_GT(step.dt, 0.0);
   }
   EXPECT_GE(found, 2);
+}
+
+// The hysteretic example: the law and its keys reach the pair table, the step follows from
+// the law's collision time pi/2 (sqrt(m*/k1) + sqrt(m*/k2)) of the smallest spheres, with no
+// Rayleigh time, and the resolved scenario reads back the same.
+TEST(ScenarioLoader, HystereticExampleTakesItsLawAndItsCollisionTime) {
+  const Scenario s = load_scenario_file(example("hysteretic_settling_3d.toml"));
+  const TimeStepChoice step = choose_time_step(s);
+  double r_min = 1.0;
+  for (const auto& p : s.particles) r_min = std::min(r_min, p.radius);
+  const double m = 7850.0 * 4.0 / 3.0 * std::numbers::pi * r_min * r_min * r_min;
+  // the wall contact (m* = m) is longer than two smallest spheres' (m* = m / 2)
+  const double t_c =
+      0.5 * std::numbers::pi * (std::sqrt(0.5 * m / 2e4) + std::sqrt(0.5 * m / 8e4));
+  EXPECT_NEAR(step.hertz_time, t_c, 1e-12 * t_c);
+  EXPECT_EQ(step.collision_law, "hooke_hysteresis");
+  EXPECT_FALSE(std::isfinite(step.rayleigh_time));
+  EXPECT_NEAR(step.dt, t_c / tdem::scenario::kStepsPerCollision, 1e-12 * t_c);
+  tdem::Simulation<3> sim;
+  build_simulation<3>(s, step, sim);
+  EXPECT_EQ(sim.materials.single_law(), 1);
+  EXPECT_DOUBLE_EQ(sim.materials.pair(0, 0).law_constants[0], 2e4);
+  EXPECT_DOUBLE_EQ(sim.materials.pair(0, 0).law_constants[1], 8e4);
+  EXPECT_DOUBLE_EQ(sim.materials.pair(0, 0).law_constants[2], 5e3);
+  const std::string resolved = resolved_scenario_toml(s.config);
+  const Scenario back = load_scenario_text(resolved, "resolved.toml", ".");
+  EXPECT_EQ(resolved_scenario_toml(back.config), resolved);
+  EXPECT_EQ(back.config.materials[0].contact_law, 1);
 }
 
 TEST(ScenarioLoader, TwoDimensionalExampleBuildsASimulation) {
