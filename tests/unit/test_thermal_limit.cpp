@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "tdem/core/error.hpp"
 #include "tdem/sim/simulation.hpp"
@@ -125,6 +126,42 @@ TEST(ThermalLimit, AThermalStepBetweenTheBoundAndTheLimitIsAccepted) {
   EXPECT_NO_THROW(sim.run(2 * sim.params.thermal_interval));
   sim.params.thermal_interval = static_cast<int>(std::ceil(1.03 * limit / sim.params.dt));
   EXPECT_THROW(sim.run(2 * sim.params.thermal_interval), NumericalError);
+}
+
+// A thermal step beyond the limit, split into stable sub-steps: exactly the same explicit
+// steps on the frozen network (the conductance graph: contacts and the 400 K floor) taken by
+// hand, sub-step after sub-step, and the heat the floor gave equals the particles' gain.
+TEST(ThermalLimit, SubStepsAreExplicitStepsOnTheFrozenNetwork) {
+  Simulation<3> sim = conducting_packing();
+  sim.run(1);
+  const double limit = sim.thermal_step_limit();
+  sim.params.thermal_substep = true;
+  sim.params.thermal_interval = static_cast<int>(std::ceil(2.5 * limit / sim.params.dt));
+  const ConductanceGraph g = sim.conductance_graph();
+  std::vector<double> t = sim.particles.temperature;
+  const double heat_before = sim.ledger().heat_particles, wall_before = sim.walls[0].heat;
+  const long substeps_before = sim.thermal_substeps();
+  while (sim.thermal_substeps() == substeps_before) sim.step();  // one sub-stepped update
+  const long n = sim.thermal_substeps() - substeps_before;
+  ASSERT_GE(n, 3);  // 2.5 limits at 0.9 of the limit each
+  const double h = sim.params.thermal_interval * sim.params.dt / n;  // [s]
+  for (long s = 0; s < n; ++s) {
+    std::vector<double> next = t;
+    for (std::size_t i = 0; i + 1 < g.offsets.size(); ++i) {
+      double q = g.boundary_heat[i] - g.boundary_conductance[i] * t[i] + g.source[i];  // [W]
+      for (std::uint32_t k = g.offsets[i]; k < g.offsets[i + 1]; ++k)
+        q += g.conductance[k] * (t[g.neighbors[k]] - t[i]);
+      next[i] = t[i] + h * q / g.heat_capacity[i];
+    }
+    t = next;
+  }
+  double rise = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i) rise = std::max(rise, t[i] - 300.0);
+  ASSERT_GT(rise, 1.0);  // [K]: the floor heated the bottom layer
+  for (std::size_t i = 0; i < t.size(); ++i)
+    EXPECT_NEAR(sim.particles.temperature[i], t[i], 1e-9 * rise) << i;
+  const double gained = sim.ledger().heat_particles - heat_before;
+  EXPECT_NEAR(-(sim.walls[0].heat - wall_before), gained, 1e-9 * gained);
 }
 
 }  // namespace

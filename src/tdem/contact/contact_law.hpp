@@ -188,16 +188,13 @@ concept ContactLaw = requires(PairLane<3>& c3, PairLane<2>& c2, const PairConsta
 &&(L::kHistory >= 0 && L::kHistory <= kLawHistory && L::kConstants <= kLawConstants &&
    L::kKeys.size() <= kLawKeys);
 
-/// The causes of dissipation a contact books, and the share of each that becomes heat
-/// (the routing table). What does not become heat goes to the cause's own account.
-enum class DissipationCause { slip, damping, stiffness, plastic };
-
-/// The share of each cause's energy that becomes heat [-] (0 to 1), fixed for a run.
+/// The routing table: the share of each cause of dissipation that becomes heat [-] (0 to
+/// 1), fixed for a run. What does not become heat goes to the cause's own account
+/// (Simulation::book_dissipation); the Mindlin spring's stiffness-change work is never heat.
 struct HeatRouting {
-  double slip = 1.0;       ///< Coulomb slip and rolling resistance ([thermal] frictional_heat)
-  double damping = 0.0;    ///< viscous damping ([thermal] damping_heat)
-  double stiffness = 0.0;  ///< the Mindlin spring's stiffness change: never heat
-  double plastic = 1.0;    ///< plastic work of the normal force
+  double slip = 1.0;     ///< Coulomb slip and rolling resistance ([thermal] frictional_heat)
+  double damping = 0.0;  ///< viscous damping ([thermal] damping_heat)
+  double plastic = 1.0;  ///< plastic work of the normal force
 };
 
 }  // namespace tdem

@@ -41,7 +41,7 @@ struct SimParams {
 
   /// The routing table: the share of each cause of dissipation that becomes heat.
   HeatRouting heat_routing() const {
-    return {frictional_heat ? 1.0 : 0.0, damping_heat ? 1.0 : 0.0, 0.0, plastic_heat_fraction};
+    return {frictional_heat ? 1.0 : 0.0, damping_heat ? 1.0 : 0.0, plastic_heat_fraction};
   }
 };
 

@@ -374,7 +374,7 @@ void Simulation<D>::book_dissipation(double friction, double damping, double sti
   m_dissipated += (1.0 - r.slip) * friction;
   m_damping_heat += r.damping * damping;
   m_dissipated += (1.0 - r.damping) * damping;
-  m_dissipated += stiffness;  // (never heat: r.stiffness = 0)
+  m_dissipated += stiffness;  // (never heat)
   m_mindlin_work += stiffness;
   m_plastic_heat += r.plastic * plastic;
   m_cold_work += (1.0 - r.plastic) * plastic;

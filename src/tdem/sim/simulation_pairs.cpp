@@ -33,7 +33,6 @@
 #include <limits>
 
 #include "tdem/contact/contact_laws.hpp"
-#include "tdem/contact/rolling_resistance.hpp"
 #include "tdem/sim/contact_booking.hpp"
 #include "tdem/sim/pair_chunk.hpp"
 #include "tdem/sim/simulation.hpp"
