@@ -66,7 +66,7 @@ void evaluate_lanes(benchmark::State& state) {
       tdem::evaluate_lane<Law, D>(lane, q, dt);
       // the new history back into the pool's contact (the kernel's read-modify-write)
       for (int a = 0; a < D; ++a) c.xi[a] = lane.xi[a];
-      c.stiffness = lane.stiffness;
+      c.a_old = lane.a_old;
       for (int h = 0; h < Law::kHistory; ++h) c.law_history[h] = lane.law_history[h];
       sum += lane.f_n + lane.conductance;
     }

@@ -14,6 +14,18 @@
 
 namespace tdem {
 
+/// What the oracle's contact remembers: the tangential spring, the tangential stiffness of
+/// the previous step (the engine keeps the contact radius instead) and the dashpot forces.
+template <int D>
+struct OracleHistory {
+  Vec<D> xi{};                  ///< tangential spring displacement [m]
+  double stiffness = 0.0;       ///< s_t of the previous step [N/m]
+  Vec<D> tangential_damping{};  ///< [N]
+  double normal_damping = 0.0;  ///< [N]
+  Vec<D> spring_force() const { return -stiffness * xi; }             ///< [N]
+  double spring_energy() const { return 0.5 * stiffness * norm2(xi); }  ///< [J]
+};
+
 /// Geometry and kinematics of one contact, as seen from body i towards body j.
 template <int D>
 struct ContactInput {
@@ -73,7 +85,7 @@ template <int D>
                                                                 const PairParams& p,
                                                                 const DampingConstants& dc,
                                                                 const ContactOptions& opt,
-                                                                ContactHistory<D>& h, double dt) {
+                                                                OracleHistory<D>& h, double dt) {
   // the previous step's spring force and energy, before the spring moves on
   const Vec<D> spring_force_old = h.spring_force();
   const double spring_energy_old = h.spring_energy();
@@ -167,7 +179,7 @@ template <int D>
 /// As above, deriving the damping constants of the pair on the way.
 template <int D>
 inline ContactOutput<D> evaluate_contact(const ContactInput<D>& in, const PairParams& p,
-                                         const ContactOptions& opt, ContactHistory<D>& h,
+                                         const ContactOptions& opt, OracleHistory<D>& h,
                                          double dt) {
   return evaluate_contact(in, p, DampingConstants::of(p), opt, h, dt);
 }
@@ -181,13 +193,13 @@ namespace tdem {
 /// `in` needs n, v_rel, r_i, r_j, w_i, w_j. Returns the energy removed [J] by the dashpots
 /// (damping) and by the spring (stiffness), through the two references.
 template <int D>
-inline void release_contact(const ContactInput<D>& in, ContactHistory<D>& h, double dt,
+inline void release_contact(const ContactInput<D>& in, OracleHistory<D>& h, double dt,
                             double& damping_work, double& stiffness_work) {
   const Vec<D> v_t = tangential_velocity(in);
   damping_work =
       0.5 * h.normal_damping * dot(in.v_rel, in.n) * dt - 0.5 * dot(h.tangential_damping, v_t) * dt;
   stiffness_work = -0.5 * dot(h.spring_force(), v_t) * dt + h.spring_energy();
-  h = ContactHistory<D>{};
+  h = OracleHistory<D>{};
 }
 
 }  // namespace tdem

@@ -44,7 +44,7 @@ TEST(ContactLaw, ForceBoundedByCoulombAndTorquesFollowLeverArms) {
   in.v_rel = tdem::Vec3{{0.1, 0.5, -0.2}};
   in.w_i = tdem::Vec3{{0, 0, 30}};
   in.w_j = tdem::Vec3{{10, 0, 0}};
-  tdem::ContactHistory<3> h;
+  tdem::OracleHistory<3> h;
   const tdem::ContactOptions opt;
   for (int s = 0; s < 50; ++s) {
     const auto out = tdem::evaluate_contact(in, p, opt, h, 1e-7);
@@ -75,8 +75,8 @@ TEST(ContactLaw, TwoDimensionalMatchesThreeDimensionalInPlane) {
   b.w_i = 50;
   a.w_j = tdem::Vec3{{0, 0, -20}};
   b.w_j = -20;
-  tdem::ContactHistory<3> ha;
-  tdem::ContactHistory<2> hb;
+  tdem::OracleHistory<3> ha;
+  tdem::OracleHistory<2> hb;
   for (int s = 0; s < 20; ++s) {
     const auto oa = tdem::evaluate_contact(a, p, {}, ha, 1e-7);
     const auto ob = tdem::evaluate_contact(b, p, {}, hb, 1e-7);

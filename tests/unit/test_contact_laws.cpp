@@ -42,6 +42,7 @@ struct LinearSpringLaw {
     c.f_nd = 0.0;
     c.plastic = 0.0;
   }
+  static double tangential_stiffness(double, const PairConstants& q) { return q.law[1]; }
   template <int D>
   static void tangential(PairLane<D>& c, const PairConstants& q) {
     c.s_t = q.law[1];
@@ -109,11 +110,10 @@ void check_test_law_through_the_kernels() {
         << l;
     const double a = std::sqrt(0.5e-3 * delta);
     EXPECT_NEAR(blk->conductance[l], 160.0 * a, 1e-12 * 160.0 * a) << l;
-    EXPECT_NEAR(history.conductance()[l], 160.0 * a, 1e-12 * 160.0 * a) << l;
+    EXPECT_NEAR(history.contact_radius()[l], a, 1e-12 * a) << l;  // (kept; 0 apart)
     EXPECT_NEAR(blk->heat_flow[l], 1600.0 * a, 1e-12 * 1600.0 * a) << l;
     EXPECT_NEAR(blk->elastic[l], 0.5 * f_n * delta + 0.5 * f_t * f_t / 5e3, 1e-9 * f_n * delta)
         << l;
-    EXPECT_EQ(history.stiffness()[l], touching ? 5e3 : 0.0) << l;
     // the scalar reference path: the same stages on one contact
     PairLane<D> c{};
     for (int k = 0; k < D; ++k) {

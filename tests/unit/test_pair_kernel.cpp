@@ -41,7 +41,7 @@ void compare_with_reference(bool per_pair, double friction, unsigned seed) {
   const int count = kPairChunk - 3;
   std::vector<PairLane<D>> lanes(count);
   std::vector<ContactInput<D>> in(count);
-  std::vector<ContactHistory<D>> hist(count);
+  std::vector<OracleHistory<D>> hist(count);
   std::vector<int> mat_j(count);
   int slipping = 0, sticking = 0;
   for (int l = 0; l < count; ++l) {
@@ -70,7 +70,7 @@ void compare_with_reference(bool per_pair, double friction, unsigned seed) {
     x.r_eff = r_i * r_j / (r_i + r_j);
     x.m_eff = m_i * m_j / (m_i + m_j);
     // history: none, a small spring (stick) or a long one (slip), not quite tangential
-    ContactHistory<D>& h = hist[l];
+    OracleHistory<D>& h = hist[l];
     const int kind = l % 3;
     if (kind > 0) {
       const double len = kind == 1 ? 1e-9 : 1e-6;
@@ -78,7 +78,8 @@ void compare_with_reference(bool per_pair, double friction, unsigned seed) {
         h.xi[a] = len * u(rng);
         h.tangential_damping[a] = 1e-4 * u(rng);
       }
-      h.stiffness = 1e3 * (1.0 + u01(rng));
+      // the engine keeps the contact radius a of the previous step; s_t = 8 G* a
+      h.stiffness = 8.0 * materials.pair(0, per_pair ? l % 2 : 0).g_star * 1e-5 * (1.0 + u01(rng));
       h.normal_damping = 1e-3 * u(rng);
     }
     mat_j[l] = per_pair ? l % 2 : 0;
@@ -100,7 +101,7 @@ void compare_with_reference(bool per_pair, double friction, unsigned seed) {
     } else {
       c.w_lever[0] = w_lever;
     }
-    c.stiffness = h.stiffness;
+    c.a_old = h.stiffness / (8.0 * materials.pair(0, mat_j[l]).g_star);
     c.normal_damping = h.normal_damping;
   }
   // the lanes as the engine's vector loop runs them
@@ -113,7 +114,7 @@ void compare_with_reference(bool per_pair, double friction, unsigned seed) {
     const PairParams& pp = materials.pair(0, mat_j[l]);
     // what release_contact would book, from the entry history
     {
-      ContactHistory<D> h0 = hist[l];
+      OracleHistory<D> h0 = hist[l];
       double damping = 0.0, stiffness = 0.0;
       release_contact(in[l], h0, dt, damping, stiffness);
       const double scale = hist[l].spring_energy() + 1e-30;
@@ -127,7 +128,7 @@ void compare_with_reference(bool per_pair, double friction, unsigned seed) {
       }
     }
     const ContactOutput<D> out = evaluate_contact(in[l], pp, opt, hist[l], dt);
-    const ContactHistory<D>& h = hist[l];
+    const OracleHistory<D>& h = hist[l];
     (out.slip_heat != 0.0 ? slipping : sticking) += 1;
     const double f_scale = out.normal_force;
     for (int a = 0; a < D; ++a) {
@@ -150,7 +151,7 @@ void compare_with_reference(bool per_pair, double friction, unsigned seed) {
       expect_close(in[l].r_j * lanes[l].lever[0], out.torque_j, in[l].r_j * lever_scale, "torque j",
                    l);
     }
-    expect_close(lanes[l].stiffness, h.stiffness, 0.0, "stiffness", l);
+    expect_close(8.0 * pp.g_star * lanes[l].a_old, h.stiffness, 0.0, "stiffness", l);
     expect_close(lanes[l].normal_damping, h.normal_damping, f_scale, "normal damping", l);
     expect_close(lanes[l].delta, in[l].delta, 0.0, "overlap", l);
     expect_close(lanes[l].conductance, out.conductance, 0.0, "conductance", l);

@@ -5,8 +5,10 @@
 // the history its contact law declares (contact_law.hpp: kHistory doubles).
 //
 // The previous step's spring force and spring energy are not stored but follow from the
-// spring and the tangential stiffness of that step, f_s = -s_t xi and E_s = s_t |xi|^2 / 2
-// (the same arithmetic that produced them).
+// spring and the tangential stiffness of that step, f_s = -s_t xi and E_s = s_t |xi|^2 / 2,
+// and that stiffness follows from the contact radius of that step, which is stored: s_t =
+// Law::tangential_stiffness(a) (the same arithmetic that produced it). The contact radius
+// also gives the readers of the frozen network their conductance, H = 2 k_ij a.
 #include <array>
 #include <cstddef>
 #include <span>
@@ -21,15 +23,11 @@ namespace tdem {
 template <int D>
 struct ContactHistory {
   Vec<D> xi{};                   ///< tangential spring displacement [m]
-  double stiffness = 0.0;        ///< tangential stiffness s_t of the previous step [N/m]
+  double contact_radius = 0.0;   ///< the law's contact radius a of the previous step [m]
   Vec<D> tangential_damping{};   ///< tangential dashpot force on i, previous step [N]
   double normal_damping = 0.0;   ///< normal dashpot force (repulsive > 0), previous step [N]
   double law[kLawHistory] = {};  ///< the contact law's own history (its kHistory first)
 
-  /// Tangential spring force on i of the previous step [N].
-  Vec<D> spring_force() const { return -stiffness * xi; }
-  /// Tangential spring energy of the previous step [J].
-  double spring_energy() const { return 0.5 * stiffness * norm2(xi); }
 
   bool active() const {
     bool any = normal_damping != 0.0 || xi != Vec<D>{};
@@ -40,10 +38,10 @@ struct ContactHistory {
 
 /// The histories of a neighbour list's pairs as columns, one per component, over the pair
 /// slots k, so that the pair kernel loads and stores them as vectors over consecutive slots
-/// (src/tdem/sim/pair_chunk.hpp). Same fields as ContactHistory, and one column more that is
-/// not history: the slot's conductance of the last force evaluation [W/K] (0 apart), which
-/// the thermal limit, the sub-steps and the relaxation's graph read. The kernel of a law
-/// touches only the law columns the law declares.
+/// (src/tdem/sim/pair_chunk.hpp). Same fields as ContactHistory; the contact-radius column
+/// is also what the thermal limit, the sub-steps and the relaxation's graph read (H = 2 k a,
+/// Simulation::slot_conductance). The kernel of a law touches only the law columns the law
+/// declares.
 ///
 /// The columns share one buffer, aligned on a cache line, and are staggered: column c starts
 /// c cache lines past a multiple of 4 KiB from the first, so that the kernel's 2D + 2 streams fall
@@ -52,8 +50,8 @@ struct ContactHistory {
 template <int D>
 class ContactHistoryColumns {
  public:
-  // xi, stiffness, damping, normal, the law's, conductance
-  static constexpr int kColumns = 2 * D + 2 + kLawHistory + 1;
+  // xi, contact radius, damping, normal, the law's
+  static constexpr int kColumns = 2 * D + 2 + kLawHistory;
 
   std::size_t size() const { return m_size; }
   /// n slots, every one without history.
@@ -66,16 +64,14 @@ class ContactHistoryColumns {
 
   double* xi(int a) { return column(a); }  ///< [m]
   const double* xi(int a) const { return column(a); }
-  double* stiffness() { return column(D); }  ///< [N/m]
-  const double* stiffness() const { return column(D); }
+  double* contact_radius() { return column(D); }  ///< [m]
+  const double* contact_radius() const { return column(D); }
   double* tangential_damping(int a) { return column(D + 1 + a); }  ///< [N]
   const double* tangential_damping(int a) const { return column(D + 1 + a); }
   double* normal_damping() { return column(2 * D + 1); }  ///< [N]
   const double* normal_damping() const { return column(2 * D + 1); }
   double* law(int c) { return column(2 * D + 2 + c); }  ///< the law's column c
   const double* law(int c) const { return column(2 * D + 2 + c); }
-  double* conductance() { return column(kColumns - 1); }  ///< [W/K]
-  const double* conductance() const { return column(kColumns - 1); }
 
   ContactHistory<D> get(std::size_t k) const {
     ContactHistory<D> h;
@@ -83,7 +79,7 @@ class ContactHistoryColumns {
       h.xi[a] = xi(a)[k];
       h.tangential_damping[a] = tangential_damping(a)[k];
     }
-    h.stiffness = stiffness()[k];
+    h.contact_radius = contact_radius()[k];
     h.normal_damping = normal_damping()[k];
     for (int c = 0; c < kLawHistory; ++c) h.law[c] = law(c)[k];
     return h;
@@ -93,7 +89,7 @@ class ContactHistoryColumns {
       xi(a)[k] = h.xi[a];
       tangential_damping(a)[k] = h.tangential_damping[a];
     }
-    stiffness()[k] = h.stiffness;
+    contact_radius()[k] = h.contact_radius;
     normal_damping()[k] = h.normal_damping;
     for (int c = 0; c < kLawHistory; ++c) law(c)[k] = h.law[c];
   }

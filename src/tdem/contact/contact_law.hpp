@@ -30,6 +30,9 @@
 //   normal(lane, constants, delta_dot, dt)
 //               the normal force (elastic part, with its damping, never attractive), the
 //               plastic work of this step and the new history (the second vector loop)
+//   tangential_stiffness(a, constants)
+//               the tangential stiffness s_t at contact radius a: the kernel keeps a, not
+//               s_t, from one step to the next, and takes the previous step's s_t from it
 //   tangential(lane, constants)
 //               the tangential stiffness s_t and dashpot gamma_t from the contact radius
 //               (and aux) of the lane (the third and fourth loops: recomputed there, which
@@ -120,7 +123,7 @@ struct PairLane {
   double m_den;       ///< [kg]
   // history: the tangential spring (the kernel's) and the law's own
   double xi[D];                     ///< tangential spring [m]
-  double stiffness;                 ///< s_t of the previous step [N/m]
+  double a_old;                  ///< the contact radius of the previous step [m]
   double tangential_damping[D];     ///< [N]
   double normal_damping;            ///< [N]
   double law_history[kLawHistory];  ///< the law's (its kHistory first entries)
@@ -179,6 +182,7 @@ concept ContactLaw = requires(PairLane<3>& c3, PairLane<2>& c2, const PairConsta
   { L::kPlastic } -> std::convertible_to<bool>;
   L::normal(c3, q, 0.0, 0.0);
   L::normal(c2, q, 0.0, 0.0);
+  { L::tangential_stiffness(1.0, q) } -> std::convertible_to<double>;
   L::tangential(c3, q);
   L::tangential(c2, q);
   L::normal_energy(c3, q);

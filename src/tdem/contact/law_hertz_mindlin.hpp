@@ -52,10 +52,15 @@ struct HertzMindlinLaw {
     c.plastic = 0.0;
   }
 
+  /// s_t = 8 G* a [N/m] at contact radius a [m].
+  [[gnu::always_inline]] static double tangential_stiffness(double a, const PairConstants& q) {
+    return q.law[kG8] * a;
+  }
+
   /// s_t = 8 G* a, gamma_t = c_t sqrt(a m*).
   template <int D>
   [[gnu::always_inline]] static void tangential(PairLane<D>& c, const PairConstants& q) {
-    c.s_t = q.law[kG8] * c.a_c;
+    c.s_t = tangential_stiffness(c.a_c, q);
     c.gamma_t = q.law[kCt] * c.aux;
   }
 

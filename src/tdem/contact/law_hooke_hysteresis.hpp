@@ -78,10 +78,15 @@ struct HookeHysteresisLaw {
     c.law_history[0] = max_new;
   }
 
+  /// The constant k_t [N/m].
+  [[gnu::always_inline]] static double tangential_stiffness(double, const PairConstants& q) {
+    return q.law[kCkt];
+  }
+
   /// The constant k_t, no dashpot.
   template <int D>
   [[gnu::always_inline]] static void tangential(PairLane<D>& c, const PairConstants& q) {
-    c.s_t = q.law[kCkt];
+    c.s_t = tangential_stiffness(c.a_c, q);
     c.gamma_t = 0.0;
   }
 

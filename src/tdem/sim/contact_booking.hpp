@@ -39,7 +39,7 @@ inline PairLane<D> pair_lane(const PairParticle<D>& hi, const PairParticle<D>& h
     c.xi[a] = h.xi[a];
     c.tangential_damping[a] = h.tangential_damping[a];
   }
-  c.stiffness = h.stiffness;
+  c.a_old = h.contact_radius;
   c.normal_damping = h.normal_damping;
   for (int k = 0; k < kLawHistory; ++k) c.law_history[k] = h.law[k];
   return c;
@@ -122,7 +122,7 @@ inline ContactBooking<D> book_lane(const PairLane<D>& c, bool touching, const Pa
       h.xi[a] = c.xi[a];
       h.tangential_damping[a] = c.tangential_damping[a];
     }
-    h.stiffness = c.stiffness;
+    h.contact_radius = c.a_old;
     h.normal_damping = c.normal_damping;
     for (int k = 0; k < kLawHistory; ++k) h.law[k] = c.law_history[k];
   }

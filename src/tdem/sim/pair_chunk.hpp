@@ -170,7 +170,8 @@ template <class Law, int D>
   for (int a = 0; a < D; ++a) v_t[a] = v_c[a] - vcn * n[a];
 
   // the spring: previous force and energy, rotation into the tangent plane, stretch
-  const double st_old = c.stiffness;
+  // (a lane without history has a_old = 0 and xi = 0: no old spring, whatever s_t)
+  const double st_old = Law::tangential_stiffness(c.a_old, q);
   double xi_len2_old = 0.0, xin = 0.0, td_old_v = 0.0;
   for (int a = 0; a < D; ++a) {
     xi_len2_old += xi[a] * xi[a];
@@ -274,7 +275,7 @@ template <class Law, int D>
   } else {
     c.lever[0] = n[0] * ft[1] - n[1] * ft[0];
   }
-  c.stiffness = s_t;
+  c.a_old = c.a_c;  // (the history's contact radius, for the next step's s_t)
   c.normal_damping = c.f_nd;
   c.conductance = q.conductance_factor * c.a_c;
   c.elastic = c.e_normal + spring_energy;
@@ -316,10 +317,9 @@ struct PairSlots {
   int n_mat;
   double* xi[D];  // history columns
   double* td[D];
-  double* st;
+  double* a;  // contact radius [m]
   double* nd;
   double* law[kLawHistory];
-  double* conductance;  // the slots' conductances of this evaluation [W/K]
 
   /// Points the history columns at those of `columns`.
   void use_history(ContactHistoryColumns<D>& columns) {
@@ -327,10 +327,9 @@ struct PairSlots {
       xi[a] = columns.xi(a);
       td[a] = columns.tangential_damping(a);
     }
-    st = columns.stiffness();
+    a = columns.contact_radius();
     nd = columns.normal_damping();
     for (int c = 0; c < kLawHistory; ++c) law[c] = columns.law(c);
-    conductance = columns.conductance();
   }
 };
 
@@ -358,9 +357,8 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
   }
   double* __restrict h_law[kLawHistory > 0 ? kLawHistory : 1];
   for (int h = 0; h < H; ++h) h_law[h] = slots.law[h] + k0;
-  double* __restrict h_st = slots.st + k0;
+  double* __restrict h_a = slots.a + k0;
   double* __restrict h_nd = slots.nd + k0;
-  double* __restrict h_g = slots.conductance + k0;
   const PairConstants cp = uniform;
   const double fh = heat.slip, dh = heat.damping, ph = heat.plastic;
   // Four loops: the geometry and the law's contact radius (three square roots and a
@@ -405,7 +403,7 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
     c.delta = blk.delta[l];
     c.a_c = blk.a_c[l];
     c.aux = blk.aux[l];
-    c.stiffness = h_st[l];
+    c.a_old = h_a[l];
     c.normal_damping = h_nd[l];
     PairConstants q_lane;  // (a copy of cp per lane would not vectorise: read cp in place)
     if constexpr (kPerPair) blk.template load_params<C>(l, q_lane);
@@ -484,14 +482,13 @@ void evaluate_slots(const PairSlots<D>& slots, std::uint32_t k0, int count,
       h_td[a][l] = on * c.tangential_damping[a];
       blk.force[a][l] = on * c.force[a];
     }
-    h_st[l] = on * c.stiffness;
+    h_a[l] = on * c.a_old;
     h_nd[l] = on * c.normal_damping;
     for (int s = 0; s < S; ++s) {
       blk.torque_i[s][l] = on * r_i * c.lever[s];
       blk.torque_j[s][l] = on * r_j * c.lever[s];
     }
     const double g = on * c.conductance;
-    h_g[l] = g;
     blk.conductance[l] = g;
     blk.heat_flow[l] = g * blk.temperature_drop[l];
     const double slip = on * c.slip_heat;

@@ -249,8 +249,19 @@ class Simulation {
   void exchange_wall_heat(double h);
   void conduction_rates_from_graph();  // heat_rate from stored conductances and current T
   /// The conductances of the list's slots in the last force evaluation [W/K] (0 apart):
-  /// the list's conductance column, which the kernels write.
-  const double* slot_conductance() const { return m_list.history().conductance(); }
+  /// H = (2 k_ij times the contact-radius correction) a, a the law's contact radius that the
+  /// list's history keeps, the factor per material pair.
+  struct SlotConductance {
+    const double* contact_radius;  // per slot [m]
+    const int* material;           // per particle
+    std::vector<double> factor;    // per material pair (a * n_mat + b) [W/(m K)]
+    int n_mat;
+    /// Slot k of row i, partner j.
+    double operator()(std::size_t i, std::size_t j, std::size_t k) const {
+      return factor[material[i] * n_mat + material[j]] * contact_radius[k];
+    }
+  };
+  SlotConductance slot_conductance() const;
   /// The kernels' constants of material pair (a, b).
   PairConstants pair_constants(int a, int b) const {
     return PairConstants::of(materials.pair(a, b), params.contact);

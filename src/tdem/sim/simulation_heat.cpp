@@ -22,11 +22,11 @@ void Simulation<D>::visit_heat_terms(Terms&& terms, bool contacts) const {
   if (contacts) {
     const auto& offsets = m_list.offsets();
     const auto& partners = m_list.partners();
-    const double* h = slot_conductance();  // per slot [W/K]
+    const SlotConductance h = slot_conductance();  // per slot [W/K]
     const std::size_t rows = std::min(particles.size(), offsets.empty() ? 0 : offsets.size() - 1);
     for (std::size_t i = 0; i < rows; ++i)
       for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k)
-        terms.contact(static_cast<std::uint32_t>(i), partners[k], h[k]);
+        terms.contact(static_cast<std::uint32_t>(i), partners[k], h(i, partners[k], k));
   }
   // walls, over each one's candidate slots (particle c[s]); none before setup
   for (std::size_t k = 0; k < std::min(walls.size(), m_wall_candidates.size()); ++k) {
@@ -41,6 +41,17 @@ void Simulation<D>::visit_heat_terms(Terms&& terms, bool contacts) const {
       for (std::size_t s = 0; s < n_slots; ++s) terms.source(c[s], k, q[s]);
     }
   }
+}
+
+template <int D>
+typename Simulation<D>::SlotConductance Simulation<D>::slot_conductance() const {
+  const int n_mat = materials.size();
+  SlotConductance h{m_list.history().contact_radius(), particles.material.data(), {}, n_mat};
+  h.factor.resize(static_cast<std::size_t>(n_mat) * n_mat);
+  for (int a = 0; a < n_mat; ++a)  // (from the materials: after a restore no evaluation has
+    for (int b = 0; b < n_mat; ++b)  // filled the kernels' pair table)
+      h.factor[a * n_mat + b] = pair_constants(a, b).conductance_factor;
+  return h;
 }
 
 namespace {
@@ -162,6 +173,8 @@ ConductanceGraph Simulation<D>::conductance_graph() const {
   return g;
 }
 
+template Simulation<2>::SlotConductance Simulation<2>::slot_conductance() const;
+template Simulation<3>::SlotConductance Simulation<3>::slot_conductance() const;
 template double Simulation<2>::thermal_step_limit() const;
 template double Simulation<3>::thermal_step_limit() const;
 template void Simulation<2>::exchange_wall_heat(double);

@@ -564,7 +564,7 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed) {
           const Vec<D> d = hj.x - hi.x;
           const bool touching = norm2(d) < r_sum * r_sum;
           if (!touching && !h0.active()) {
-            history.conductance()[k] = 0.0;
+            history.contact_radius()[k] = 0.0;  // (apart: no conductance)
             continue;
           }
           const bool held_j = any_fixed && p.fixed_motion(j);
@@ -578,7 +578,6 @@ void Simulation<D>::pair_kernel_reference(double dt, bool any_fixed) {
           const ContactBooking<D> b =
               book_lane(c, touching, q, route, rolling ? &roll : nullptr, dt, h);
           history.set(k, h);
-          history.conductance()[k] = b.conductance;
           Acc& aj = acc[j - lo];
           ai.f += b.force;
           aj.f -= b.force;
