@@ -106,6 +106,7 @@ void evaluate_chunks(benchmark::State& state) {
     blk->temperature_drop[l] = rng.uniform(-10.0, 10.0);
   }
   tdem::ContactHistoryColumns<D> history;
+  history.set_law_columns(Law::kHistory);
   history.assign_empty(n_slots);
   tdem::PairSlots<D> slots{};
   slots.use_history(history);

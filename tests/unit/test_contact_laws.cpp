@@ -86,6 +86,7 @@ void check_test_law_through_the_kernels() {
   auto blk = std::make_unique<PairBlock<D>>();
   fill_chunk(*blk, count);
   ContactHistoryColumns<D> history;
+  history.set_law_columns(LinearSpringLaw::kHistory);
   history.assign_empty(count);
   PairSlots<D> slots{};
   slots.use_history(history);

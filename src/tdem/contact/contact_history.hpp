@@ -9,6 +9,7 @@
 // and that stiffness follows from the contact radius of that step, which is stored: s_t =
 // Law::tangential_stiffness(a) (the same arithmetic that produced it). The contact radius
 // also gives the readers of the frozen network their conductance, H = 2 k_ij a.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <span>
@@ -50,16 +51,22 @@ struct ContactHistory {
 template <int D>
 class ContactHistoryColumns {
  public:
-  // xi, contact radius, damping, normal, the law's
-  static constexpr int kColumns = 2 * D + 2 + kLawHistory;
+  // xi, contact radius, damping, normal (the law's columns follow: law_columns())
+  static constexpr int kSpringColumns = 2 * D + 2;
 
   std::size_t size() const { return m_size; }
+  /// How many law columns the buffer has (the largest kHistory of the run's laws; the
+  /// others read as 0): a law of no history of its own costs no column to copy at rebuilds
+  /// (with two unused columns, the reference benchmark's step on two threads took 25 %
+  /// longer). Set before assign_empty; kept by it.
+  int law_columns() const { return m_law_columns; }
+  void set_law_columns(int n) { m_law_columns = n; }
   /// n slots, every one without history.
   void assign_empty(std::size_t n) {
     m_size = n;
     // a stride of 4 KiB-multiples plus one cache line (8 doubles)
     m_stride = n == 0 ? 0 : (n + 511) / 512 * 512 + 8;
-    m_data.assign(m_stride * kColumns, 0.0);
+    m_data.assign(m_stride * columns(), 0.0);
   }
 
   double* xi(int a) { return column(a); }  ///< [m]
@@ -70,8 +77,11 @@ class ContactHistoryColumns {
   const double* tangential_damping(int a) const { return column(D + 1 + a); }
   double* normal_damping() { return column(2 * D + 1); }  ///< [N]
   const double* normal_damping() const { return column(2 * D + 1); }
-  double* law(int c) { return column(2 * D + 2 + c); }  ///< the law's column c
-  const double* law(int c) const { return column(2 * D + 2 + c); }
+  /// The law's column c (c < law_columns(); nullptr beyond).
+  double* law(int c) { return c < m_law_columns ? column(kSpringColumns + c) : nullptr; }
+  const double* law(int c) const {
+    return c < m_law_columns ? column(kSpringColumns + c) : nullptr;
+  }
 
   ContactHistory<D> get(std::size_t k) const {
     ContactHistory<D> h;
@@ -81,7 +91,7 @@ class ContactHistoryColumns {
     }
     h.contact_radius = contact_radius()[k];
     h.normal_damping = normal_damping()[k];
-    for (int c = 0; c < kLawHistory; ++c) h.law[c] = law(c)[k];
+    for (int c = 0; c < m_law_columns; ++c) h.law[c] = law(c)[k];
     return h;
   }
   void set(std::size_t k, const ContactHistory<D>& h) {
@@ -91,26 +101,29 @@ class ContactHistoryColumns {
     }
     contact_radius()[k] = h.contact_radius;
     normal_damping()[k] = h.normal_damping;
-    for (int c = 0; c < kLawHistory; ++c) law(c)[k] = h.law[c];
+    for (int c = 0; c < m_law_columns; ++c) law(c)[k] = h.law[c];
   }
   bool active(std::size_t k) const { return get(k).active(); }
   /// Slot `to` of this takes slot `from` of `other`.
   void copy_slot(std::size_t to, const ContactHistoryColumns& other, std::size_t from) {
-    for (int c = 0; c < kColumns; ++c) column(c)[to] = other.column(c)[from];
+    const int n = std::min(columns(), other.columns());  // (other's extra law columns: none)
+    for (int c = 0; c < n; ++c) column(c)[to] = other.column(c)[from];
   }
 
   template <class Archive>
   void persist(Archive& ar) {
-    ar(m_size, m_stride, m_data);
+    ar(m_size, m_stride, m_law_columns, m_data);
   }
 
  private:
+  int columns() const { return kSpringColumns + m_law_columns; }
   double* column(int c) { return m_data.data() + c * m_stride; }
   const double* column(int c) const { return m_data.data() + c * m_stride; }
 
   std::size_t m_size = 0;
   std::size_t m_stride = 0;                              // doubles from one column to the next
-  std::vector<double, AlignedAllocator<double>> m_data;  // kColumns columns of m_stride doubles
+  int m_law_columns = 0;                                 // (<= kLawHistory)
+  std::vector<double, AlignedAllocator<double>> m_data;  // columns() columns of m_stride doubles
 };
 
 }  // namespace tdem

@@ -45,6 +45,12 @@ class NeighborList {
   /// Contact history per listed pair, as columns over the pair slots; cleared for pairs not
   /// in contact.
   ContactHistoryColumns<D>& history() { return m_history; }
+  /// The law columns the history keeps (the largest kHistory of the run's laws), from the
+  /// next build on (a build before the first keeps none).
+  void set_law_columns(int n) {
+    m_history.set_law_columns(n);
+    m_new_history.set_law_columns(n);
+  }
   const ContactHistoryColumns<D>& history() const { return m_history; }
 
   /// Visits every member that persists from step to step (checkpoints,

@@ -58,6 +58,12 @@ void Simulation<D>::setup() {
   if (params.thermal_expansion) apply_thermal_expansion();
   if (params.skin <= 0.0) params.skin = n > 0 ? 0.25 * r_sum / static_cast<double>(n) : 0.0;
   m_list.set_skin(params.skin);
+  // the history's law columns: the most that a law of the run's pairs keeps
+  int law_columns = 0;
+  for (int a = 0; a < materials.size(); ++a)
+    for (int b = 0; b < materials.size(); ++b)
+      law_columns = std::max(law_columns, law_info(materials.pair(a, b).law).history);
+  m_list.set_law_columns(law_columns);
   m_list.build(p.x, p.radius);
   // the walls' candidates (and their per-slot history, conductance and flux) start empty:
   // compute_forces builds them

@@ -151,7 +151,10 @@ void Simulation<D>::wall_slots_chunked(std::size_t k, int t, std::uint32_t s_beg
   const HeatRouting heat = params.heat_routing();
   PairBlock<D>& blk = m_blocks[t];
   WallScratch& scratch = m_wall_scratch[t];
-  if (scratch.history.size() != kPairChunk) scratch.history.assign_empty(kPairChunk);
+  if (scratch.history.size() != kPairChunk) {
+    scratch.history.set_law_columns(kLawHistory);  // (one chunk: every law's columns)
+    scratch.history.assign_empty(kPairChunk);
+  }
   PairSlots<D> slots{};
   slots.use_history(scratch.history);
 
