@@ -155,6 +155,28 @@ TEST_F(Resume, PeriodicCheckpointOfAFinishedRunContinuesBitForBit) {
   expect_same_outputs(s_reference, mid);
 }
 
+// The same fixture on the hysteretic law: its own history column (delta_max) goes into the
+// checkpoint and comes back; stopped in the blow, the run continues bit for bit.
+TEST(ResumeHysteretic, StoppedInTheBlowContinuesBitForBit) {
+  std::string text = scenario_text();
+  const std::string hertz = "youngs_modulus = 1e7\nrestitution = 0.3\n";
+  ASSERT_NE(text.find(hertz), std::string::npos);
+  text.replace(text.find(hertz), hertz.size(),
+               "youngs_modulus = 1e7\ncontact_law = \"hooke_hysteresis\"\n"
+               "loading_stiffness = 2000\nunloading_stiffness = 8000\n");
+  ScratchDir dir;
+  const std::string reference = dir.file("uninterrupted"), out = dir.file("stopped");
+  ASSERT_EQ(run(text, reference).exit_code, tdem::kExitOk);
+  const auto steps = stage_steps(reference);
+  ASSERT_EQ(steps.size(), 3u);
+  const auto summary =
+      nlohmann::json::parse(read_text((fs::path(reference) / "summary.json").string()));
+  EXPECT_GT(summary["ledger"]["plastic_heat"].get<double>(), 0.0);
+  ASSERT_EQ(run(text, out, steps[0] + steps[1] / 2).exit_code, tdem::kExitInterrupted);
+  ASSERT_EQ(run(text, out, 0, checkpoint_payload(out)).exit_code, tdem::kExitOk);
+  expect_same_outputs(reference, out);
+}
+
 TEST_F(Resume, DamagedCheckpointsAreRefusedWithAClearMessage) {
   const std::string out = s_dir->file("damaged");
   ASSERT_EQ(run(scenario_text(), out, 100).exit_code, tdem::kExitInterrupted);
