@@ -4,11 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
-#include <numbers>
-
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "tdem/scenario/default_scenario.hpp"
 #include "tdem/scenario/scenario_builder.hpp"
@@ -76,8 +74,7 @@ TEST(ScenarioLoader, HystereticExampleTakesItsLawAndItsCollisionTime) {
   for (const auto& p : s.particles) r_min = std::min(r_min, p.radius);
   const double m = 7850.0 * 4.0 / 3.0 * std::numbers::pi * r_min * r_min * r_min;
   // the wall contact (m* = m) is longer than two smallest spheres' (m* = m / 2)
-  const double t_c =
-      0.5 * std::numbers::pi * (std::sqrt(0.5 * m / 2e4) + std::sqrt(0.5 * m / 8e4));
+  const double t_c = 0.5 * std::numbers::pi * (std::sqrt(0.5 * m / 2e4) + std::sqrt(0.5 * m / 8e4));
   EXPECT_NEAR(step.hertz_time, t_c, 1e-12 * t_c);
   EXPECT_EQ(step.collision_law, "hooke_hysteresis");
   EXPECT_FALSE(std::isfinite(step.rayleigh_time));

@@ -29,7 +29,6 @@ struct ContactHistory {
   double normal_damping = 0.0;   ///< normal dashpot force (repulsive > 0), previous step [N]
   double law[kLawHistory] = {};  ///< the contact law's own history (its kHistory first)
 
-
   bool active() const {
     bool any = normal_damping != 0.0 || xi != Vec<D>{};
     for (double v : law) any = any || v != 0.0;

@@ -123,7 +123,7 @@ struct PairLane {
   double m_den;       ///< [kg]
   // history: the tangential spring (the kernel's) and the law's own
   double xi[D];                     ///< tangential spring [m]
-  double a_old;                  ///< the contact radius of the previous step [m]
+  double a_old;                     ///< the contact radius of the previous step [m]
   double tangential_damping[D];     ///< [N]
   double normal_damping;            ///< [N]
   double law_history[kLawHistory];  ///< the law's (its kHistory first entries)

@@ -48,7 +48,7 @@ typename Simulation<D>::SlotConductance Simulation<D>::slot_conductance() const 
   const int n_mat = materials.size();
   SlotConductance h{m_list.history().contact_radius(), particles.material.data(), {}, n_mat};
   h.factor.resize(static_cast<std::size_t>(n_mat) * n_mat);
-  for (int a = 0; a < n_mat; ++a)  // (from the materials: after a restore no evaluation has
+  for (int a = 0; a < n_mat; ++a)    // (from the materials: after a restore no evaluation has
     for (int b = 0; b < n_mat; ++b)  // filled the kernels' pair table)
       h.factor[a * n_mat + b] = pair_constants(a, b).conductance_factor;
   return h;
@@ -94,8 +94,8 @@ void Simulation<D>::exchange_wall_heat(double h) {
   // (one thread: a wall has a surface's worth of candidates, too few for a parallel region)
   struct Exchange : IgnoreHeatTerms {
     const double* temperature;
-    double h;             // [s]
-    double* heat;         // per wall [J]
+    double h;      // [s]
+    double* heat;  // per wall [J]
     void reservoir(std::uint32_t i, std::size_t k, double g, double t_wall) const {
       heat[k] += h * g * (temperature[i] - t_wall);
     }

@@ -47,11 +47,11 @@ void report_start(io::RunLog& log, const scenario::Scenario& sc,
       fmt::format("  Rayleigh time of the smallest particle T_R = {:.4g} s "
                   "(dt_safety x T_R = {:.4g} s)",
                   step.rayleigh_time, step.dt_rayleigh));
-  log.line(fmt::format(
-      "  {} collision time at impact_speed {:.4g} m/s t_c = {:.4g} s "
-      "(t_c / {:.0f} = {:.4g} s)",
-      step.collision_label(), cfg.simulation.impact_speed, step.hertz_time,
-      scenario::kStepsPerCollision, step.dt_hertz));
+  log.line(
+      fmt::format("  {} collision time at impact_speed {:.4g} m/s t_c = {:.4g} s "
+                  "(t_c / {:.0f} = {:.4g} s)",
+                  step.collision_label(), cfg.simulation.impact_speed, step.hertz_time,
+                  scenario::kStepsPerCollision, step.dt_hertz));
   if (step.explicit_dt && step.dt > std::min(step.dt_rayleigh, step.dt_hertz))
     log.line(
         fmt::format("  warning: the given dt exceeds both estimates' limit {:.4g} s; "

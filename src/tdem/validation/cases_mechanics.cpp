@@ -12,9 +12,9 @@ namespace {
 
 /// Outcome of a head-on binary collision.
 struct BinaryImpact {
-  double contact_time = 0.0;   ///< measured contact duration [s]
-  double predicted_time = 0.0; ///< 2.87 (m*^2 / (R* E*^2 v0))^(1/5) [s]
-  double restitution = 0.0;    ///< separation speed / approach speed [-]
+  double contact_time = 0.0;    ///< measured contact duration [s]
+  double predicted_time = 0.0;  ///< 2.87 (m*^2 / (R* E*^2 v0))^(1/5) [s]
+  double restitution = 0.0;     ///< separation speed / approach speed [-]
 };
 
 /// Two unequal particles approach head-on at relative speed v0 = 1 m/s. The step resolves
@@ -51,8 +51,10 @@ BinaryImpact binary_impact(double restitution) {
   for (long s = 0; s < max_steps && t_release < 0.0; ++s) {
     sim.step();
     const double g = gap_now(), t = sim.time();
-    if (t_touch < 0.0 && g_prev > 0.0 && g <= 0.0) t_touch = t_prev + (t - t_prev) * g_prev / (g_prev - g);
-    if (t_touch >= 0.0 && g_prev <= 0.0 && g > 0.0) t_release = t_prev + (t - t_prev) * (-g_prev) / (g - g_prev);
+    if (t_touch < 0.0 && g_prev > 0.0 && g <= 0.0)
+      t_touch = t_prev + (t - t_prev) * g_prev / (g_prev - g);
+    if (t_touch >= 0.0 && g_prev <= 0.0 && g > 0.0)
+      t_release = t_prev + (t - t_prev) * (-g_prev) / (g - g_prev);
     g_prev = g;
     t_prev = t;
   }
@@ -125,9 +127,10 @@ std::vector<Row> energy_conservation_case(const std::string& name) {
   const GasDrift d1 = gas_energy_drift<D>(0.2, 100000);
   const GasDrift d2 = gas_energy_drift<D>(0.1, 200000);
   const GasDrift d3 = gas_energy_drift<D>(0.05, 400000);
-  return {at_most(name, "max relative energy error at dt = 0.2 T_R [-]", d1.max, 2e-3),
-          at_least(name, "RMS error ratio dt = 0.2 / 0.1 T_R [-] (>= 3)", 4.0, d1.rms / d2.rms, 0.25),
-          at_least(name, "RMS error ratio dt = 0.1 / 0.05 T_R [-] (>= 3)", 4.0, d2.rms / d3.rms, 0.25)};
+  return {
+      at_most(name, "max relative energy error at dt = 0.2 T_R [-]", d1.max, 2e-3),
+      at_least(name, "RMS error ratio dt = 0.2 / 0.1 T_R [-] (>= 3)", 4.0, d1.rms / d2.rms, 0.25),
+      at_least(name, "RMS error ratio dt = 0.1 / 0.05 T_R [-] (>= 3)", 4.0, d2.rms / d3.rms, 0.25)};
 }
 
 /// Rebound of a sphere hitting a wall at `angle_deg` from the normal (Chung & Ooi 2011,
@@ -142,8 +145,8 @@ constexpr double kObliqueRadius = 2.55e-3, kObliqueMu = 0.092, kObliqueE = 1.0;
 
 ObliqueRebound oblique_impact(double angle_deg) {
   Simulation<3> sim;
-  const int mat = sim.materials.add(
-      make_material("alumina", 3.8e11, 0.23, 4000.0, kObliqueE, kObliqueMu));
+  const int mat =
+      sim.materials.add(make_material("alumina", 3.8e11, 0.23, 4000.0, kObliqueE, kObliqueMu));
   sim.materials.finalize(DampingModel::calibrated);
   sim.params.thermal = false;
   Wall<3> floor;
@@ -210,8 +213,8 @@ void register_mechanics_cases(std::vector<Case>& cases) {
                    [] { return restitution_case<3>("restitution_3d"); }});
   cases.push_back({"restitution_2d", "restitution of disks for e = 0.3, 0.6, 0.9",
                    [] { return restitution_case<2>("restitution_2d"); }});
-  cases.push_back({"sliding_to_rolling_3d", "sliding sphere ends rolling at 5/7 v0",
-                   sliding_to_rolling_case});
+  cases.push_back(
+      {"sliding_to_rolling_3d", "sliding sphere ends rolling at 5/7 v0", sliding_to_rolling_case});
   cases.push_back({"energy_conservation_3d", "elastic gas: energy drift, second order in dt",
                    [] { return energy_conservation_case<3>("energy_conservation_3d"); }});
   cases.push_back({"energy_conservation_2d", "elastic gas of disks: energy drift",

@@ -49,9 +49,9 @@ std::vector<Row> two_particle_conduction_case() {
   for (long s = 0; s < steps; ++s) sim.step();
   const double diff = p.temperature[0] - p.temperature[1];
   const double measured = -std::log(diff / diff0) / sim.time();
-  return {compare(name, "decay rate of T1 - T2 [1/s]", rate, measured, 0.005),
-          at_most(name, "relative change of sum m c T [-]",
-                  (total_heat_content(p) - q0) / q0, 1e-12)};
+  return {
+      compare(name, "decay rate of T1 - T2 [1/s]", rate, measured, 0.005),
+      at_most(name, "relative change of sum m c T [-]", (total_heat_content(p) - q0) / q0, 1e-12)};
 }
 
 /// A chain of N = 20 held particles between two end particles at fixed temperature, all
@@ -75,7 +75,8 @@ std::vector<Row> chain_modes_case() {
   }
   sim.params.dt = 1.0;
   sim.setup();
-  const double h = 2.0 * sim.materials.pair(mat, mat).conductivity * std::sqrt(0.5 * radius * overlap);
+  const double h =
+      2.0 * sim.materials.pair(mat, mat).conductivity * std::sqrt(0.5 * radius * overlap);
   const double mc = sim.particles.heat_capacity[1];
   auto rate = [&](int n) {
     const double s = std::sin(n * std::numbers::pi / (2.0 * (kN + 1)));
@@ -198,12 +199,14 @@ std::vector<Row> ledger_closure_impact_case() {
   }
   // the engine's step rule, with the impact speed of a fall from the top of the cloud
   const double r_min = 0.8 * r, m_min = 4.0 / 3.0 * std::numbers::pi * std::pow(r_min, 3) * 7800;
-  sim.params.dt = recommended_time_step(sim.materials[mat], r_min, 0.2, std::sqrt(2 * 9.81 * 40 * r),
-                                        sim.materials.pair(mat, mat).e_star, m_min);
+  sim.params.dt =
+      recommended_time_step(sim.materials[mat], r_min, 0.2, std::sqrt(2 * 9.81 * 40 * r),
+                            sim.materials.pair(mat, mat).e_star, m_min);
   sim.setup();
   const double e0 = sim.initial_energy();
   while (sim.time() < 0.25) sim.step();
-  return {at_most(name, "ledger closure error / initial energy [-]", sim.closure_error() / e0, 1e-3)};
+  return {
+      at_most(name, "ledger closure error / initial energy [-]", sim.closure_error() / e0, 1e-3)};
 }
 
 }  // namespace
@@ -211,14 +214,14 @@ std::vector<Row> ledger_closure_impact_case() {
 void register_thermal_cases(std::vector<Case>& cases) {
   cases.push_back({"two_particle_conduction", "two held particles exchange heat",
                    two_particle_conduction_case});
-  cases.push_back({"chain_modes", "decay rates of a conducting chain's first three modes",
-                   chain_modes_case});
+  cases.push_back(
+      {"chain_modes", "decay rates of a conducting chain's first three modes", chain_modes_case});
   cases.push_back({"adiabatic_conservation", "conduction in a random packing conserves heat",
                    adiabatic_conservation_case});
   cases.push_back({"sliding_friction_heat", "sliding-to-rolling converts m v0^2 / 7 into heat",
                    sliding_friction_heat_case});
-  cases.push_back({"thermal_expansion", "a heated free particle grows by alpha R0 dT",
-                   thermal_expansion_case});
+  cases.push_back(
+      {"thermal_expansion", "a heated free particle grows by alpha R0 dT", thermal_expansion_case});
   cases.push_back({"ledger_closure_impact", "particles falling onto a bed: the ledger closes",
                    ledger_closure_impact_case});
 }

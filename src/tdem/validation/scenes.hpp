@@ -14,10 +14,10 @@ void add_box_walls(Simulation<D>& sim, const Vec<D>& lo, const Vec<D>& hi, int m
 
 /// A sphere sliding on a plane with speed v0 and no spin (docs/MODEL.md §7.4), run until it rolls.
 struct SlidingResult {
-  double v0 = 0.0;           ///< initial speed [m/s]
-  double v_final = 0.0;      ///< final centre speed [m/s]
-  double spin_speed = 0.0;   ///< final omega R [m/s]
-  double mass = 0.0;         ///< [kg]
+  double v0 = 0.0;             ///< initial speed [m/s]
+  double v_final = 0.0;        ///< final centre speed [m/s]
+  double spin_speed = 0.0;     ///< final omega R [m/s]
+  double mass = 0.0;           ///< [kg]
   double heat_particle = 0.0;  ///< frictional heat in the sphere [J]
   double heat_wall = 0.0;      ///< frictional heat in the plane [J]
 };

@@ -54,7 +54,8 @@ struct PlaneGeometry {
     WallSurface::Cell cell;
     if constexpr (D == 2) {
       cell.kind = WallSurface::CellKind::line;
-      for (const Vec2& p : line_cut(c, n, half)) cell.nodes.push_back(s.add_point({{p[0], p[1], 0}}));
+      for (const Vec2& p : line_cut(c, n, half))
+        cell.nodes.push_back(s.add_point({{p[0], p[1], 0}}));
     } else {
       cell.kind = WallSurface::CellKind::polygon;
       for (const Vec3& p : plane_cut(c, n, half)) cell.nodes.push_back(s.add_point(p));
