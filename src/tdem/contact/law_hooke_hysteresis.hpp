@@ -25,7 +25,8 @@ struct HookeHysteresisLaw {
   static constexpr std::array<LawKey, 3> kKeys{{
       {"loading_stiffness", "N/m", "k1", 0.0, true},
       {"unloading_stiffness", "N/m", "k2", 0.0, true},
-      // NaN fallback handled in constants(): 2/7 k1 (equal normal and tangential periods)
+      // fallback -1: not given, and constants() takes 2/7 k1 (equal normal and tangential
+      // periods of a sphere)
       {"tangential_stiffness", "N/m", "k_t", 0.0, false, std::numeric_limits<double>::infinity(),
        -1.0},
   }};

@@ -9,6 +9,29 @@
 
 namespace tdem {
 
+/// A contact's history into its lane (the step's entry history), and a lane's new history
+/// back (the same fields, the other way).
+template <int D>
+inline void load_history(const ContactHistory<D>& h, PairLane<D>& c) {
+  for (int a = 0; a < D; ++a) {
+    c.xi[a] = h.xi[a];
+    c.tangential_damping[a] = h.tangential_damping[a];
+  }
+  c.a_old = h.contact_radius;
+  c.normal_damping = h.normal_damping;
+  for (int k = 0; k < kLawHistory; ++k) c.law_history[k] = h.law[k];
+}
+template <int D>
+inline void store_history(const PairLane<D>& c, ContactHistory<D>& h) {
+  for (int a = 0; a < D; ++a) {
+    h.xi[a] = c.xi[a];
+    h.tangential_damping[a] = c.tangential_damping[a];
+  }
+  h.contact_radius = c.a_old;
+  h.normal_damping = c.normal_damping;
+  for (int k = 0; k < kLawHistory; ++k) h.law[k] = c.law_history[k];
+}
+
 /// The lane of pair (i, j) from their records, held_i / held_j: whether they are held (a
 /// held particle acts as infinitely heavy, as in the vector kernel's gather), with history h.
 template <int D>
@@ -35,13 +58,7 @@ inline PairLane<D> pair_lane(const PairParticle<D>& hi, const PairParticle<D>& h
     c.m_num = hi.mass * hj.mass;
     c.m_den = hi.mass + hj.mass;
   }
-  for (int a = 0; a < D; ++a) {
-    c.xi[a] = h.xi[a];
-    c.tangential_damping[a] = h.tangential_damping[a];
-  }
-  c.a_old = h.contact_radius;
-  c.normal_damping = h.normal_damping;
-  for (int k = 0; k < kLawHistory; ++k) c.law_history[k] = h.law[k];
+  load_history(h, c);
   return c;
 }
 
@@ -118,13 +135,7 @@ inline ContactBooking<D> book_lane(const PairLane<D>& c, bool touching, const Pa
       b.friction += r.work;
     }
     heat = route.slip * b.friction + route.damping * b.damping + route.plastic * b.plastic;
-    for (int a = 0; a < D; ++a) {
-      h.xi[a] = c.xi[a];
-      h.tangential_damping[a] = c.tangential_damping[a];
-    }
-    h.contact_radius = c.a_old;
-    h.normal_damping = c.normal_damping;
-    for (int k = 0; k < kLawHistory; ++k) h.law[k] = c.law_history[k];
+    store_history(c, h);
   }
   b.heat_i = q.heat_share_i * heat;
   b.heat_j = (1.0 - q.heat_share_i) * heat;
