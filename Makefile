@@ -5,7 +5,7 @@
 BUILD_DIR ?= build/release
 JOBS ?= $(shell nproc)
 
-.PHONY: deps configure build run test clean format test-asan fuzz
+.PHONY: deps configure build run test clean format test-asan fuzz mutate
 
 deps:
 	@bash scripts/install-deps.sh
@@ -31,6 +31,11 @@ test-asan: deps
 FUZZ_SECONDS ?= 60
 fuzz: deps
 	@bash scripts/fuzz.sh $(FUZZ_SECONDS)
+
+# one-line physics mutations (tests/mutations/*.tsv), each on a scratch copy: every one must
+# make a test fail (not part of test; about 2 minutes per mutation on 2 cores)
+mutate: deps
+	@/usr/bin/python3 scripts/mutate.py
 
 format:
 	@find src apps tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format -i
