@@ -15,8 +15,8 @@ namespace tdem::io {
 constexpr std::uint32_t kCheckpointVersion =
     6;  // 3: wall contact data per candidate slot; pair history and conductances in one buffer;
         // 4: no conductance column (it follows from the stiffness column); 5: stages' loop
-        // clock; 6: the contact laws' history columns, the conductance column again, the
-        // plastic-work accounts
+        // clock; 6: the contact laws' history columns, the law's contact radius kept instead
+        // of the tangential stiffness, the plastic-work accounts
 
 /// FNV-1a 64-bit hash of bytes.
 std::uint64_t fnv1a64(const void* data, std::size_t size);
